@@ -1,0 +1,128 @@
+# shapequery: geometry queries on meshes and point clouds, C++ core over CGAL.
+# One project builds the C++ library (installed as a CMake package) and, when
+# scikit-build-core drives the build, the Python extension shapequery._core.
+cmake_minimum_required(VERSION 3.18)
+project(shapequery VERSION 0.1.0 LANGUAGES CXX)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+option(SHAPEQUERY_BUILD_PYTHON "Build the Python extension module" ${SKBUILD})
+option(SHAPEQUERY_BUILD_TESTS "Build the C++ tests (Catch2)" OFF)
+option(SHAPEQUERY_NATIVE "Optimise for this machine's CPU (-march=native); off for portable builds" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+if(SHAPEQUERY_BUILD_PYTHON AND NOT SKBUILD)
+  message(WARNING "Building the Python module outside scikit-build-core: "
+                  "use `pip install .` unless you know what you are doing.")
+endif()
+
+# CGAL comes from the system; it is never downloaded.
+if(POLICY CMP0167)
+  cmake_policy(SET CMP0167 NEW)  # CGAL's FindBoost use; Debian ships BoostConfig
+endif()
+find_package(Threads REQUIRED)
+find_package(CGAL CONFIG QUIET)
+if(NOT CGAL_FOUND)
+  message(FATAL_ERROR
+    "shapequery needs CGAL (>= 5.5) and its dependencies, none of which were found.\n"
+    "On Debian/Ubuntu install them with:\n"
+    "  apt-get install libcgal-dev libgmp-dev libmpfr-dev libboost-dev libtbb-dev\n"
+    "or point CMake at an installed CGAL with -DCGAL_DIR=<prefix>/lib/cmake/CGAL.")
+endif()
+
+set(SHAPEQUERY_SOURCES
+  cpp/src/error.cpp
+  cpp/src/mesh.cpp
+  cpp/src/detail/edge_table.cpp
+  cpp/src/face_normals.cpp
+  cpp/src/vertex_normals.cpp
+  cpp/src/angle_deficits.cpp
+  cpp/src/gaussian_curvature.cpp
+  cpp/src/topology.cpp
+)
+
+add_library(shapequery ${SHAPEQUERY_SOURCES})
+add_library(shapequery::shapequery ALIAS shapequery)
+target_compile_features(shapequery PUBLIC cxx_std_17)
+set_target_properties(shapequery PROPERTIES
+  POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}
+  EXPORT_NAME shapequery)
+target_include_directories(shapequery PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/cpp/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(shapequery PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
+# CGAL stays private: consumers of the installed package never see its headers.
+target_link_libraries(shapequery PRIVATE $<BUILD_INTERFACE:CGAL::CGAL>)
+if(NOT BUILD_SHARED_LIBS)
+  # A static shapequery hands CGAL's compiled dependencies (GMP, MPFR) on to
+  # its consumers' link line; their headers stay private.
+  target_link_libraries(shapequery INTERFACE
+    "$<INSTALL_INTERFACE:${MPFR_LIBRARIES}>" "$<INSTALL_INTERFACE:${GMP_LIBRARIES}>"
+    "$<INSTALL_INTERFACE:Threads::Threads>")
+endif()
+if(MSVC)
+  target_compile_options(shapequery PRIVATE /W4)
+else()
+  target_compile_options(shapequery PRIVATE -Wall -Wextra)
+endif()
+if(SHAPEQUERY_NATIVE)
+  target_compile_options(shapequery PRIVATE -march=native)
+endif()
+
+include(GenerateExportHeader)
+generate_export_header(shapequery
+  EXPORT_FILE_NAME ${PROJECT_BINARY_DIR}/include/shapequery/export.hpp)
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/shapequery/version.hpp @ONLY)
+
+# --- the C++ package ------------------------------------------------------------
+set(SHAPEQUERY_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/shapequery)
+install(TARGETS shapequery EXPORT shapequeryTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT devel
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT devel
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT devel)
+install(DIRECTORY cpp/include/shapequery ${PROJECT_BINARY_DIR}/include/shapequery
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT devel)
+install(EXPORT shapequeryTargets NAMESPACE shapequery::
+  DESTINATION ${SHAPEQUERY_CMAKE_DIR} COMPONENT devel)
+configure_package_config_file(cmake/shapequeryConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/shapequeryConfig.cmake
+  INSTALL_DESTINATION ${SHAPEQUERY_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/shapequeryConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/shapequeryConfig.cmake
+              ${PROJECT_BINARY_DIR}/shapequeryConfigVersion.cmake
+  DESTINATION ${SHAPEQUERY_CMAKE_DIR} COMPONENT devel)
+
+# --- the Python module ------------------------------------------------------------
+if(SHAPEQUERY_BUILD_PYTHON)
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG REQUIRED)
+  pybind11_add_module(_core
+    cpp/bindings/module.cpp
+    cpp/bindings/bind_mesh.cpp
+    cpp/bindings/bind_face_normals.cpp
+    cpp/bindings/bind_vertex_normals.cpp
+    cpp/bindings/bind_angle_deficits.cpp
+    cpp/bindings/bind_gaussian_curvature.cpp
+    cpp/bindings/bind_topology.cpp)
+  target_link_libraries(_core PRIVATE shapequery)
+  target_compile_definitions(_core PRIVATE SHAPEQUERY_VERSION="${PROJECT_VERSION}")
+    # Under scikit-build-core the install prefix is the package directory itself.
+  set(SHAPEQUERY_PYTHON_INSTALL_DIR "." CACHE STRING "Where _core goes, relative to the prefix")
+  install(TARGETS _core LIBRARY DESTINATION ${SHAPEQUERY_PYTHON_INSTALL_DIR} COMPONENT python)
+endif()
+
+# --- C++ tests ----------------------------------------------------------------------
+if(SHAPEQUERY_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests/cpp)
+endif()

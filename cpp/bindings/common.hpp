@@ -1,0 +1,82 @@
+// Conversions shared by the bindings: numpy arrays in as views (no copy, no
+// cast: the Python layer canonicalises), owning results out without a copy.
+#pragma once
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "shapequery/error.hpp"
+#include "shapequery/types.hpp"
+
+namespace shapequery::bindings {
+
+namespace py = pybind11;
+
+/// C-contiguous arrays of exactly this dtype; with .noconvert() anything else is a TypeError.
+template <class T>
+using CArray = py::array_t<T, py::array::c_style>;
+
+/// Moves an owning vector to the heap and gives numpy a capsule as the array's base.
+template <class T>
+py::array_t<T> to_numpy(std::vector<T>&& values, std::vector<py::ssize_t> shape) {
+  auto* owned = new std::vector<T>(std::move(values));
+  py::capsule base(owned, [](void* p) { delete static_cast<std::vector<T>*>(p); });
+  return py::array_t<T>(std::move(shape), owned->data(), base);
+}
+
+template <class T>
+py::array_t<T> to_numpy(std::vector<T>&& values) {
+  const auto n = static_cast<py::ssize_t>(values.size());
+  return to_numpy(std::move(values), {n});
+}
+
+template <class T, int Cols>
+py::array_t<T> to_numpy(Matrix<T, Cols>&& matrix) {
+  const auto rows = static_cast<py::ssize_t>(matrix.rows);
+  return to_numpy(std::move(matrix.data), {rows, static_cast<py::ssize_t>(Cols)});
+}
+
+/// Checks dimensions only (contents are checked by the core's check_mesh) and
+/// returns a view over the caller's memory; the arrays must outlive the call.
+inline MeshView as_mesh_view(const CArray<double>& vertices,
+                             const std::optional<CArray<std::int64_t>>& offsets,
+                             const CArray<std::int64_t>& indices) {
+  if (vertices.ndim() != 2 || vertices.shape(1) != 3)
+    throw InvalidInput("vertices must have shape (n, 3)");
+  if (!offsets) {
+    if (indices.ndim() != 2 || indices.shape(1) != 3)
+      throw InvalidInput("faces must have shape (m, 3) when offsets is None");
+    return triangle_mesh_view(vertices.data(), vertices.shape(0), indices.data(),
+                              indices.shape(0));
+  }
+  if (offsets->ndim() != 1 || offsets->shape(0) < 1)
+    throw InvalidInput("offsets must have shape (m + 1,)");
+  if (indices.ndim() != 1) throw InvalidInput("indices must be one-dimensional");
+  const index_t n_faces = offsets->shape(0) - 1;
+  const index_t last = offsets->data()[n_faces];
+  if (last != indices.shape(0))
+    throw InvalidInput("offsets[-1] must equal len(indices) = " +
+                       std::to_string(indices.shape(0)) + ", got " + std::to_string(last));
+  return polygon_mesh_view(vertices.data(), vertices.shape(0), offsets->data(), indices.data(),
+                           n_faces);
+}
+
+/// Runs fn() with the GIL released; the core touches no Python objects.
+template <class Fn>
+auto without_gil(Fn&& fn) {
+  py::gil_scoped_release release;
+  return fn();
+}
+
+}  // namespace shapequery::bindings
+
+#define SHAPEQUERY_MESH_ARGS                                                   \
+  py::arg("vertices").noconvert(), py::arg("offsets").noconvert().none(true), \
+      py::arg("indices").noconvert()

@@ -1,0 +1,44 @@
+"""shapequery: fast, exact answers to the questions one asks a mesh or a point cloud.
+
+Every query takes a :class:`Mesh`, a ``trimesh.Trimesh`` or a ``(vertices, faces)``
+pair and returns numpy arrays or frozen records. The work is done in C++
+(``shapequery._core``) with the GIL released.
+"""
+
+from __future__ import annotations
+
+from . import _core, primitives
+from ._errors import (
+    ComputationError,
+    DegenerateInputError,
+    InvalidInputError,
+    NotSupportedError,
+    ShapeQueryError,
+)
+from ._mesh import Mesh, as_mesh
+from .curvature import angle_deficits, gaussian_curvature, vertex_areas
+from .io import load
+from .normals import face_areas, face_normals, vertex_normals
+from .topology import Topology, topology
+
+__version__: str = _core.__version__
+
+__all__ = [
+    "ComputationError",
+    "DegenerateInputError",
+    "InvalidInputError",
+    "Mesh",
+    "NotSupportedError",
+    "ShapeQueryError",
+    "Topology",
+    "angle_deficits",
+    "as_mesh",
+    "face_areas",
+    "face_normals",
+    "gaussian_curvature",
+    "load",
+    "primitives",
+    "topology",
+    "vertex_areas",
+    "vertex_normals",
+]

@@ -1,0 +1,172 @@
+"""The mesh model: an immutable polygon mesh over canonical numpy arrays."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from . import _core
+from ._errors import InvalidInputError
+from ._validate import faces_to_arrays, float_array, index_array
+
+__all__ = ["Mesh", "as_mesh"]
+
+
+def _frozen(array: np.ndarray) -> np.ndarray:
+    # A read-only view: the caller's array keeps its own flags, nothing is copied.
+    view = array.view()
+    view.flags.writeable = False
+    return view
+
+
+class Mesh:
+    """An immutable polygon mesh.
+
+    Parameters
+    ----------
+    vertices : (n, 3) float array-like
+        Positions; any real dtype, converted once to C-contiguous float64.
+    faces : (m, 3) integer array-like, (m, k) for k-gons, or a sequence of index sequences
+        Each face lists its vertex indices (0-based) in winding order. Polygons
+        of any size are kept as given, never triangulated.
+
+    Notes
+    -----
+    Canonical input (C-contiguous float64 vertices and int64 faces) is used
+    without a copy; the mesh holds read-only views. Polygons are stored in CSR
+    form (``offsets``, ``indices``); a mesh whose faces are all triangles is
+    stored as an (m, 3) array, the fast path of every query. The contents are
+    checked on construction: non-finite coordinates, indices outside ``[0, n)``
+    and faces of fewer than 3 vertices raise :class:`InvalidInputError` naming
+    the first offending element.
+
+    Examples
+    --------
+    >>> import shapequery as sq
+    >>> quad = sq.Mesh([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], [[0, 1, 2, 3]])
+    >>> quad.n_faces, quad.face_sizes.tolist()
+    (1, [4])
+    """
+
+    __slots__ = ("_vertices", "_offsets", "_indices")
+
+    def __init__(self, vertices: Any, faces: Any) -> None:
+        offsets, indices = faces_to_arrays(faces)
+        self._init(float_array(vertices, "vertices"), offsets, indices)
+
+    @classmethod
+    def from_csr(cls, vertices: Any, offsets: Any, indices: Any) -> Mesh:
+        """A polygon mesh from CSR arrays: face f is ``indices[offsets[f]:offsets[f + 1]]``."""
+        mesh = cls.__new__(cls)
+        offsets = index_array(offsets, "offsets", ndim=1)
+        indices = index_array(indices, "indices", ndim=1)
+        if offsets.shape[0] < 1:
+            raise InvalidInputError("offsets must have shape (m + 1,), got (0,)")
+        if offsets[-1] != indices.shape[0]:
+            raise InvalidInputError(
+                f"offsets[-1] must equal len(indices) = {indices.shape[0]}, got {offsets[-1]}"
+            )
+        mesh._init(float_array(vertices, "vertices"), offsets, indices)
+        return mesh
+
+    @classmethod
+    def from_trimesh(cls, mesh: Any) -> Mesh:
+        """A mesh over a ``trimesh.Trimesh``'s vertices and faces (no copy when canonical)."""
+        try:
+            vertices, faces = mesh.vertices, mesh.faces
+        except AttributeError:
+            raise InvalidInputError(
+                f"mesh must have .vertices and .faces, got {type(mesh).__name__}"
+            ) from None
+        return cls(np.asarray(vertices), np.asarray(faces))
+
+    def _init(self, vertices: np.ndarray, offsets: np.ndarray | None, indices: np.ndarray) -> None:
+        if offsets is not None and offsets.shape[0] > 1:
+            sizes = np.diff(offsets)
+            if sizes.min() == 3 and sizes.max() == 3:
+                indices, offsets = indices.reshape(-1, 3), None  # all triangles: the fast path
+        _core.check_mesh(vertices, offsets, indices)
+        object.__setattr__(self, "_vertices", _frozen(vertices))
+        object.__setattr__(self, "_offsets", None if offsets is None else _frozen(offsets))
+        object.__setattr__(self, "_indices", _frozen(indices))
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        raise AttributeError("Mesh is immutable")
+
+    @property
+    def vertices(self) -> np.ndarray:
+        """(n, 3) float64, read-only."""
+        return self._vertices
+
+    @property
+    def is_triangle_mesh(self) -> bool:
+        """True when every face is a triangle."""
+        return self._offsets is None
+
+    @property
+    def n_vertices(self) -> int:
+        return int(self._vertices.shape[0])
+
+    @property
+    def n_faces(self) -> int:
+        if self._offsets is None:
+            return int(self._indices.shape[0])
+        return int(self._offsets.shape[0] - 1)
+
+    @property
+    def offsets(self) -> np.ndarray:
+        """(m + 1,) int64: face f is ``indices[offsets[f]:offsets[f + 1]]``."""
+        if self._offsets is None:
+            return np.arange(0, 3 * self.n_faces + 1, 3, dtype=np.int64)
+        return self._offsets
+
+    @property
+    def indices(self) -> np.ndarray:
+        """All faces' vertex indices, concatenated: (sum of face sizes,) int64."""
+        return self._indices.reshape(-1)
+
+    @property
+    def face_sizes(self) -> np.ndarray:
+        """(m,) int64: the number of vertices of every face."""
+        if self._offsets is None:
+            return np.full(self.n_faces, 3, dtype=np.int64)
+        return np.diff(self._offsets)
+
+    @property
+    def triangles(self) -> np.ndarray:
+        """(m, 3) int64 faces of a triangle mesh; raises for a polygon mesh."""
+        if self._offsets is not None:
+            raise InvalidInputError(
+                "this mesh has polygon faces; use offsets and indices (or faces)"
+            )
+        return self._indices
+
+    @property
+    def faces(self) -> np.ndarray | list[np.ndarray]:
+        """(m, 3) int64 for a triangle mesh, else a list of one index array per face."""
+        if self._offsets is None:
+            return self._indices
+        return np.split(self._indices, self._offsets[1:-1])
+
+    @property
+    def _core_args(self) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]:
+        return self._vertices, self._offsets, self._indices
+
+    def __repr__(self) -> str:
+        kind = "triangles" if self.is_triangle_mesh else "polygons"
+        return f"Mesh({self.n_vertices} vertices, {self.n_faces} faces, {kind})"
+
+
+def as_mesh(mesh: Any, name: str = "mesh") -> Mesh:
+    """A Mesh from a Mesh, anything with ``.vertices`` and ``.faces``, or a (vertices, faces) pair."""
+    if isinstance(mesh, Mesh):
+        return mesh
+    if hasattr(mesh, "vertices") and hasattr(mesh, "faces"):
+        return Mesh.from_trimesh(mesh)
+    if isinstance(mesh, (tuple, list)) and len(mesh) == 2:
+        return Mesh(mesh[0], mesh[1])
+    raise InvalidInputError(
+        f"{name} must be a shapequery.Mesh, a trimesh.Trimesh or a (vertices, faces) pair, "
+        f"got {type(mesh).__name__}"
+    )

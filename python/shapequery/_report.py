@@ -1,0 +1,87 @@
+"""``shapequery report``: what shapequery can tell about one mesh, with timings."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from typing import Any, TextIO
+
+import numpy as np
+
+from ._mesh import Mesh
+from .curvature import angle_deficits, gaussian_curvature
+from .normals import face_areas, face_normals, vertex_normals
+from .topology import topology
+
+
+def _timed(fn: Callable[[], Any]) -> tuple[Any, float]:
+    start = time.perf_counter()
+    result = fn()
+    return result, time.perf_counter() - start
+
+
+def report(mesh: Mesh, name: str, out: TextIO) -> None:
+    """Writes the report of ``mesh`` (called ``name``) to ``out``."""
+    timings: list[tuple[str, float]] = []
+
+    def run(label: str, fn: Callable[[], Any]) -> Any:
+        result, seconds = _timed(fn)
+        timings.append((label, seconds))
+        return result
+
+    w = out.write
+    sizes, counts = np.unique(mesh.face_sizes, return_counts=True)
+    w(f"shapequery report: {name}\n")
+    w(f"  {mesh.n_vertices} vertices, {mesh.n_faces} faces")
+    w(" (sizes: " + ", ".join(f"{s}-gon x {c}" for s, c in zip(sizes, counts)) + ")\n\n")
+
+    t = run("topology", lambda: topology(mesh))
+    w("Topology\n")
+    w(f"  V - E + F          {t.vertices} - {t.edges} + {t.faces} = {t.euler_characteristic}\n")
+    w(f"  components         {t.components} (edge-connected: {t.edge_connected_components})\n")
+    w(f"  boundary           {t.boundary_edges} edges in {t.boundary_loops} loops\n")
+    w(f"  closed             {t.is_closed}\n")
+    w(f"  manifold           edges {t.is_edge_manifold} ({t.non_manifold_edges} bad), "
+      f"vertices {t.is_vertex_manifold} ({t.non_manifold_vertices} bad)\n")
+    w(f"  oriented           {t.is_oriented}\n")
+    w(f"  genus              {t.genus if t.genus is not None else 'undefined (not an oriented manifold)'}\n")
+    w(f"  unreferenced       {t.unreferenced_vertices} vertices\n\n")
+
+    deficits = run("angle_deficits", lambda: angle_deficits(mesh))
+    closed_rule = run("angle_deficits (boundary='ignore')",
+                      lambda: angle_deficits(mesh, boundary="ignore"))
+    target = 2 * np.pi * t.euler_characteristic
+    w("Descartes / Gauss-Bonnet: sum of angle deficits against 2*pi*chi\n")
+    w(f"  2*pi*chi           {target:.12g}\n")
+    w(f"  sum (gauss_bonnet) {deficits.sum():.12g}   error {deficits.sum() - target:.3g}\n")
+    w(f"  sum (ignore)       {closed_rule.sum():.12g}   error {closed_rule.sum() - target:.3g}"
+      "   (the closed-mesh rule of trimesh and libigl)\n")
+    if mesh.is_triangle_mesh:
+        k = run("gaussian_curvature", lambda: gaussian_curvature(mesh))
+        finite = k[np.isfinite(k)]
+        if finite.size:
+            w(f"  gaussian curvature min {finite.min():.4g}, median {np.median(finite):.4g}, "
+              f"max {finite.max():.4g}\n")
+    w("\n")
+
+    run("face_normals", lambda: face_normals(mesh))
+    areas = run("face_areas", lambda: face_areas(mesh))
+    normals = {
+        weighting: run(f"vertex_normals ({weighting})",
+                       lambda weighting=weighting: vertex_normals(mesh, weighting=weighting))
+        for weighting in ("angle", "uniform", "area", "area_per_vertex")
+    }
+    w("Normals\n")
+    w(f"  surface area       {areas.sum():.10g} ({int((areas == 0).sum())} zero-area faces)\n")
+    reference = normals["angle"]
+    used = np.linalg.norm(reference, axis=1) > 0
+    w(f"  zero vertex normals {int((~used).sum())}\n")
+    for weighting in ("uniform", "area", "area_per_vertex"):
+        cos = np.clip(np.einsum("ij,ij->i", normals[weighting][used], reference[used]), -1, 1)
+        degrees = np.degrees(np.arccos(cos)) if cos.size else np.zeros(1)
+        w(f"  {weighting:<18} vs angle: mean {degrees.mean():.3f} deg, max {degrees.max():.3f} deg\n")
+    w("\n")
+
+    w("Timings\n")
+    for label, seconds in timings:
+        w(f"  {label:<40} {seconds * 1e3:9.3f} ms\n")

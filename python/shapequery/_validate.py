@@ -1,0 +1,123 @@
+"""Argument checks and conversion to the canonical arrays the C++ core accepts.
+
+Shapes and dtypes are checked here; contents (finiteness, index range, face
+sizes) are checked by the core, which names the first offending element.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from typing import Any
+
+import numpy as np
+
+from ._errors import InvalidInputError
+
+#: Number of arrays copied during conversion; tests read it to prove that
+#: canonical input (C-contiguous float64 / int64) is used without a copy.
+copies = 0
+
+
+def _count_copy(original: Any, converted: np.ndarray) -> np.ndarray:
+    global copies
+    if not isinstance(original, np.ndarray) or not np.shares_memory(original, converted):
+        copies += 1
+    return converted
+
+
+def float_array(value: Any, name: str, *, columns: int | None = 3) -> np.ndarray:
+    """(n, columns) C-contiguous float64, copied only when needed."""
+    try:
+        array = np.asarray(value)
+    except Exception as exc:  # ragged nested sequences and the like
+        raise InvalidInputError(f"{name} must be a real array, got {type(value).__name__}") from exc
+    if array.dtype == object or not (
+        np.issubdtype(array.dtype, np.floating) or np.issubdtype(array.dtype, np.integer)
+    ):
+        raise InvalidInputError(f"{name} must be a real array, got dtype {array.dtype}")
+    if columns is not None and (array.ndim != 2 or array.shape[1] != columns):
+        raise InvalidInputError(
+            f"{name} must have shape (n, {columns}), got {tuple(array.shape)}"
+        )
+    return _count_copy(value, np.ascontiguousarray(array, dtype=np.float64))
+
+
+def index_array(value: Any, name: str, *, ndim: int | None = None) -> np.ndarray:
+    """C-contiguous int64 from any integer dtype; bool, float and object are refused."""
+    try:
+        array = np.asarray(value)
+    except Exception as exc:
+        raise InvalidInputError(f"{name} must be an integer array, got ragged input") from exc
+    if array.size == 0 and array.dtype == np.float64 and not isinstance(value, np.ndarray):
+        array = array.astype(np.int64)  # [] has no dtype of its own
+    if array.dtype == np.bool_ or not np.issubdtype(array.dtype, np.integer):
+        raise InvalidInputError(f"{name} must have an integer dtype, got {array.dtype}")
+    if ndim is not None and array.ndim != ndim:
+        raise InvalidInputError(f"{name} must be {ndim}-dimensional, got shape {array.shape}")
+    if array.dtype == np.uint64 and array.size and array.max() > np.iinfo(np.int64).max:
+        bad = int(np.argmax(array.reshape(-1) > np.iinfo(np.int64).max))
+        raise InvalidInputError(f"{name} has an index too large for int64 at flat position {bad}")
+    return _count_copy(value, np.ascontiguousarray(array, dtype=np.int64))
+
+
+def faces_to_arrays(faces: Any, name: str = "faces") -> tuple[np.ndarray | None, np.ndarray]:
+    """Faces as (offsets, indices): offsets is None and indices (m, 3) for triangles.
+
+    Accepts an (m, k) integer array (k >= 3) or a sequence of index sequences.
+    """
+    if isinstance(faces, np.ndarray) and faces.dtype != object:
+        array = faces
+    else:
+        if not isinstance(faces, Iterable) or isinstance(faces, (str, bytes)):
+            raise InvalidInputError(
+                f"{name} must be an (m, 3) integer array or a sequence of index sequences, "
+                f"got {type(faces).__name__}"
+            )
+        faces = list(faces)
+        sizes = [_face_size(face, name, i) for i, face in enumerate(faces)]
+        if sizes and all(s == sizes[0] for s in sizes):
+            array = np.asarray(faces)
+        else:
+            return _ragged_to_csr(faces, sizes, name)
+    if array.ndim == 1 and array.size == 0:
+        array = array.reshape(0, 3)
+    if array.ndim != 2:
+        raise InvalidInputError(f"{name} must have shape (m, k) with k >= 3, got {array.shape}")
+    if array.shape[1] < 3 and array.shape[0] > 0:
+        raise InvalidInputError(
+            f"{name}[0] has {array.shape[1]} vertices; a face needs at least 3"
+        )
+    indices = index_array(array, name)
+    if indices.shape[1] == 3 or indices.shape[0] == 0:
+        return None, indices.reshape(-1, 3) if indices.size == 0 else indices
+    m, k = indices.shape
+    return np.arange(0, m * k + 1, k, dtype=np.int64), indices.reshape(-1)
+
+
+def _face_size(face: Any, name: str, i: int) -> int:
+    try:
+        return len(face)
+    except TypeError:
+        raise InvalidInputError(
+            f"{name}[{i}] must be a sequence of vertex indices, got {type(face).__name__}"
+        ) from None
+
+
+def _ragged_to_csr(faces: list, sizes: list[int], name: str) -> tuple[np.ndarray, np.ndarray]:
+    offsets = np.zeros(len(sizes) + 1, dtype=np.int64)
+    np.cumsum(sizes, out=offsets[1:])
+    try:
+        flat = np.concatenate([np.asarray(face).reshape(-1) for face in faces])
+    except ValueError as exc:
+        raise InvalidInputError(f"{name}: {exc}") from None
+    indices = index_array(flat, name)
+    return offsets, indices
+
+
+def choice(value: Any, name: str, allowed: dict[str, Any]) -> Any:
+    """The core's enum for a Literal option, or an error listing the allowed values."""
+    try:
+        return allowed[value]
+    except (KeyError, TypeError):
+        options = ", ".join(repr(k) for k in allowed)
+        raise InvalidInputError(f"{name} must be one of {options}; got {value!r}") from None
