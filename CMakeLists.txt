@@ -7,7 +7,12 @@ project(shapequery VERSION 0.1.0 LANGUAGES CXX)
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-option(SHAPEQUERY_BUILD_PYTHON "Build the Python extension module" ${SKBUILD})
+if(DEFINED SKBUILD)
+  set(_shapequery_python_default ON)
+else()
+  set(_shapequery_python_default OFF)
+endif()
+option(SHAPEQUERY_BUILD_PYTHON "Build the Python extension module" ${_shapequery_python_default})
 option(SHAPEQUERY_BUILD_TESTS "Build the C++ tests (Catch2)" OFF)
 option(SHAPEQUERY_NATIVE "Optimise for this machine's CPU (-march=native); off for portable builds" OFF)
 

@@ -1,0 +1,12 @@
+find_package(Catch2 2 CONFIG REQUIRED)
+include(Catch)
+add_executable(shapequery_tests
+  main.cpp
+  test_mesh.cpp
+  test_face_normals.cpp
+  test_vertex_normals.cpp
+  test_angle_deficits.cpp
+  test_gaussian_curvature.cpp
+  test_topology.cpp)
+target_link_libraries(shapequery_tests PRIVATE shapequery::shapequery Catch2::Catch2)
+catch_discover_tests(shapequery_tests)
