@@ -3,37 +3,36 @@
 Which reader handles which format, and why
 ------------------------------------------
 The rule is to use a maintained I/O library where it reads the file as it is, and to
-write a reader only where none does. Every library at hand was run on every mesh in the
-test data (``shared/data/meshes``); what was found:
+write a reader only where none does. meshio 5.3.5 and trimesh 5.2.4 were run on every
+mesh of the test data (``shared/data/meshes``); what was found:
 
 * **STL** -> ``meshio.stl.read``. It reads binary and ASCII STL (telling them apart by
-  the file size, so binary files whose header starts with ``solid`` work) and merges
-  exactly equal positions with ``np.unique`` in order of first occurrence, which is the
-  policy here. It is called directly, not through ``meshio.read``, because
-  ``meshio.read`` prints and calls ``sys.exit(1)`` when a reader fails. Under numpy 2
-  its binary/ASCII test overflows a ``uint32`` scalar on ASCII files (a
-  ``RuntimeWarning``), which is silenced here.
-* **OBJ** -> own reader. meshio's fails on any file whose ``vt``/``vn`` count differs
-  from the ``v`` count (beast, spot_quadrangulated, quadknot, rabbit,
-  joined_tetrahedra), fails on line continuations (wallhole) and turns negative
-  (relative) indices into wrong absolute ones without an error. trimesh fan-triangulates
-  polygons, splits vertices by ``vt``/``vn`` unless ``maintain_order=True``, and needs
-  Pillow for any file with ``vt``.
-* **OFF** -> own reader. meshio's reads triangles only (``sys.exit`` via
-  ``meshio.read`` on halftunnel, double-torus-example, non_manifold_face_graph) and
-  reads the data as one token stream, so per-face colours break it. trimesh
-  triangulates in ``load_off`` and fails on double-torus-example under numpy 2.
-* **PLY** -> own reader. meshio's binary reader breaks when a face has scalar properties
-  besides its index list (cycloidal.ply, fixed_top.ply: "buffer size must be a multiple
-  of element size"), reads ``uchar`` list counts as signed (faces of > 127 vertices),
-  rejects elements other than vertex/face, and walks ragged lists row by row in Python.
-  trimesh triangulates in ``_elements_to_kwargs``. plyfile (not a dependency) is
-  correct but takes ~2.6 s on a 1.4 M-face file unless told the list length.
+  the file size, so a binary file whose header starts with ``solid`` works) and merges
+  exactly equal positions with ``np.unique``, in order of first occurrence: the policy
+  here. It is called directly, not through ``meshio.read``, which prints and calls
+  ``sys.exit(1)`` when a reader fails. Under numpy 2 its binary/ASCII test overflows a
+  ``uint32`` scalar on ASCII files (a ``RuntimeWarning``, an error under the test
+  suite's ``filterwarnings = error``; silenced here with ``np.errstate``).
+* **OBJ** -> own reader. meshio's fails on every file whose ``vt``/``vn`` count differs
+  from its ``v`` count (beast, spot_quadrangulated, quadknot, rabbit, joined_tetrahedra),
+  fails on line continuations (wallhole) and turns negative (relative) indices into
+  wrong ones without an error. trimesh fan-triangulates polygons, splits vertices by
+  ``vt``/``vn`` unless ``maintain_order=True``, and needs Pillow for any file with ``vt``.
+* **OFF** -> own reader. meshio's reads triangles only (it fails on halftunnel,
+  double-torus-example, non_manifold_face_graph) and reads the data as one token
+  stream, so per-face colours break it. trimesh triangulates in ``load_off`` and fails
+  on double-torus-example under numpy 2.
+* **PLY** -> own reader. meshio's binary reader fails when a face has scalar properties
+  besides its index list (cycloidal, fixed_top: "buffer size must be a multiple of
+  element size"), rejects elements other than vertex and face, and walks ragged lists
+  in Python (0.4 s for the 1.4 M-triangle test file, against 0.05 s here).
+  trimesh triangulates (``_elements_to_kwargs``). plyfile, not a dependency, is correct
+  but takes 2.6 s on the 1.4 M-face test file unless told the list length.
 
-The readers here are numpy-vectorised: regular expressions pick the OBJ lines, token
-counts per line are computed on the byte array, and binary PLY rows of one layout are
-read with a single structured ``np.frombuffer`` (a Python loop over rows remains only for
-binary PLY faces of varying size).
+The readers are vectorised: regular expressions pick the OBJ lines, token counts per
+line are computed on the byte array, and binary PLY rows of one layout are read with a
+single structured ``np.frombuffer``; a Python loop over rows remains only for binary PLY
+faces of varying size (about 0.2 us a face).
 """
 
 from __future__ import annotations
@@ -42,38 +41,38 @@ import os
 import re
 import struct
 import warnings
-from typing import Callable, Optional, Union
+from typing import Callable, Union
 
 import numpy as np
 
-from ._errors import InvalidInputError
+from ._errors import InvalidInputError, NotSupportedError
 from ._mesh import Mesh
 
 __all__ = ["SUPPORTED_FORMATS", "load"]
 
-#: File formats :func:`load` reads, by extension (case-insensitive).
+#: The file formats :func:`load` reads, named by extension (case-insensitive).
 SUPPORTED_FORMATS = ("obj", "off", "ply", "stl")
 
 PathLike = Union[str, "os.PathLike[str]"]
+# what every reader returns: vertices (n, 3) float64, offsets (m + 1,), indices (k,) int64
+_Arrays = tuple
 
-_Arrays = tuple  # (vertices (n,3) float64, offsets (m+1,) int64, indices (k,) int64)
 
+def load(path: PathLike, *, file_format: str | None = None) -> Mesh:
+    """Read a polygon mesh or a point cloud from an OBJ, OFF, PLY or STL file.
 
-def load(path: PathLike, *, file_format: Optional[str] = None) -> Mesh:
-    """Read a polygon mesh or point cloud from an OBJ, OFF, PLY or STL file.
-
-    The file is read as it is: polygons stay polygons (no triangulation), vertices keep
-    the file's order and count (no merging, no splitting by texture coordinates or
-    normals) and faces keep the file's order. STL stores no indices, so its corners are
-    merged by exactly equal position; the vertices are the distinct positions in order
-    of first occurrence.
+    The file is read as it is: polygons stay polygons (nothing is triangulated),
+    vertices keep the file's order and count (nothing is merged or split by texture
+    coordinates or normals), and faces keep the file's order. STL stores no indices,
+    so its corners are merged by exactly equal position: the vertices are the distinct
+    positions in order of first occurrence.
 
     Parameters
     ----------
     path : str or os.PathLike
         The file to read.
     file_format : {"obj", "off", "ply", "stl"}, optional
-        Overrides the format deduced from the file's extension.
+        The format, overriding the one deduced from the file's extension.
 
     Returns
     -------
@@ -85,22 +84,26 @@ def load(path: PathLike, *, file_format: Optional[str] = None) -> Mesh:
     InvalidInputError
         The extension or ``file_format`` is not supported, or the file is malformed: a
         face of fewer than 3 vertices, an index out of range, a truncated binary file,
-        an unparsable number. The message names the file and the line (text formats)
-        or the element row (binary PLY).
+        a field that is not a number. The message names the file and the line (text
+        formats) or the element row (binary PLY).
+    NotSupportedError
+        A valid variant this reader does not handle (binary or 4-D OFF, PLY
+        ``tristrips``).
     OSError
-        The file cannot be opened.
+        The file cannot be read.
 
     Notes
     -----
-    OBJ: only ``v`` and ``f`` lines are used; ``f`` entries ``v/vt/vn`` use the position
-    index only; negative indices count back from the last vertex defined before the
-    face; a trailing backslash continues a line; ``l``, ``p``, ``vt``, ``vn``, groups and
-    materials are ignored. PLY: ascii and both binary encodings; the face list is
-    ``vertex_indices`` (or ``vertex_index``); other elements are skipped.
+    OBJ: only ``v`` and ``f`` lines are read. A face entry ``v/vt/vn`` contributes its
+    position index; a negative index counts back from the last vertex defined before
+    the face; a backslash at the end of a line continues it; ``#`` starts a comment.
+    PLY: ascii and both binary encodings; the face list is ``vertex_indices`` (or
+    ``vertex_index``); other elements and properties are skipped. OFF: extra fields on
+    a line (colours, normals) are skipped.
 
     Examples
     --------
-    >>> import tempfile, pathlib
+    >>> import pathlib, tempfile
     >>> import shapequery as sq
     >>> path = pathlib.Path(tempfile.mkdtemp()) / "square.off"
     >>> _ = path.write_text("OFF\\n4 1 0\\n0 0 0\\n1 0 0\\n1 1 0\\n0 1 0\\n4 0 1 2 3\\n")
@@ -110,9 +113,7 @@ def load(path: PathLike, *, file_format: Optional[str] = None) -> Mesh:
     """
     if not isinstance(path, (str, os.PathLike)):
         raise TypeError(f"path must be a str or os.PathLike, got {type(path).__name__}")
-    path = os.fspath(path)
-    if isinstance(path, bytes):
-        path = os.fsdecode(path)
+    path = os.fsdecode(os.fspath(path))
     fmt = _resolve_format(path, file_format)
     if fmt == "stl":
         vertices, offsets, indices = _read_stl(path)
@@ -122,18 +123,14 @@ def load(path: PathLike, *, file_format: Optional[str] = None) -> Mesh:
         vertices, offsets, indices = _READERS[fmt](path, data)
     try:
         return Mesh.from_csr(vertices, offsets, indices)
-    except InvalidInputError as e:
-        raise InvalidInputError(f"{path}: {e}") from e
+    except InvalidInputError as e:  # e.g. a NaN coordinate
+        raise type(e)(f"{path}: {e}") from e
 
 
-def _resolve_format(path: str, file_format: Optional[str]) -> str:
+def _resolve_format(path: str, file_format: str | None) -> str:
     supported = ", ".join(SUPPORTED_FORMATS)
     if file_format is not None:
-        if not isinstance(file_format, str):
-            raise InvalidInputError(
-                f"file_format must be one of {supported} or None, got {file_format!r}"
-            )
-        fmt = file_format.lower().lstrip(".")
+        fmt = file_format.lower().lstrip(".") if isinstance(file_format, str) else None
         if fmt not in SUPPORTED_FORMATS:
             raise InvalidInputError(
                 f"file_format must be one of {supported} or None, got {file_format!r}"
@@ -141,10 +138,10 @@ def _resolve_format(path: str, file_format: Optional[str]) -> str:
         return fmt
     ext = os.path.splitext(path)[1].lower().lstrip(".")
     if ext not in SUPPORTED_FORMATS:
-        shown = f"'.{ext}'" if ext else "no extension"
+        shown = f"extension '.{ext}'" if ext else "no extension"
         raise InvalidInputError(
-            f"{path}: cannot read files with {shown}; supported formats: {supported} "
-            "(pass file_format= to override the extension)"
+            f"{path}: cannot read a file with {shown}; supported formats: {supported} "
+            "(file_format= overrides the extension)"
         )
     return ext
 
@@ -152,35 +149,93 @@ def _resolve_format(path: str, file_format: Optional[str]) -> str:
 # --------------------------------------------------------------------------- helpers
 
 
-def _error(path: str, where: str, message: str) -> InvalidInputError:
-    return InvalidInputError(f"{path}: {where}: {message}" if where else f"{path}: {message}")
+def _error(
+    path: str, where: str, message: str, kind: type = InvalidInputError
+) -> InvalidInputError:
+    return kind(f"{path}: {where}: {message}" if where else f"{path}: {message}")
 
 
 def _line_of(data: bytes, pos: int) -> int:
-    """1-based line number of byte offset ``pos``."""
+    """1-based number of the line holding byte ``pos``."""
     return data.count(b"\n", 0, pos) + 1
 
 
+def _normalize_text(data: bytes) -> bytes:
+    """LF line ends and no ``#`` comments (each runs to the end of its line)."""
+    if b"\r" in data:
+        data = data.replace(b"\r\n", b"\n").replace(b"\r", b"\n")
+    if b"#" in data:
+        data = re.sub(rb"#[^\n]*", b"", data)
+    return data
+
+
+def _content_lines(data: bytes, first_line: int = 1) -> list:
+    """(line number, text) of every line that is not blank."""
+    return [
+        (i, ln) for i, ln in enumerate(data.split(b"\n"), first_line) if ln and not ln.isspace()
+    ]
+
+
 def _token_counts(text: bytes, n_lines: int) -> np.ndarray:
-    """Whitespace-separated tokens on each of the ``n_lines`` lines of ``text``."""
+    """The number of whitespace-separated tokens on each of the lines of ``text``."""
     a = np.frombuffer(text, dtype=np.uint8)
     space = (a == 32) | ((a >= 9) & (a <= 13))
     starts = ~space
     starts[1:] &= space[:-1]
-    newlines = np.flatnonzero(a == 10)
-    line = np.searchsorted(newlines, np.flatnonzero(starts))
-    return np.bincount(line, minlength=n_lines)[:n_lines].astype(np.int64)
+    line = np.searchsorted(np.flatnonzero(a == 10), np.flatnonzero(starts))
+    return np.bincount(line, minlength=n_lines).astype(np.int64)
 
 
 def _parse(tokens: list, dtype: type) -> np.ndarray:
-    """Parse a list of byte tokens; ValueError names the first bad one."""
-    return np.array(tokens, dtype=bytes).astype(dtype) if tokens else np.empty(0, dtype)
+    """Byte-string tokens as numbers (ValueError for a bad one)."""
+    if not tokens:
+        return np.empty(0, dtype=dtype)
+    return np.array(tokens, dtype=bytes).astype(dtype)
 
 
-def _first_bad_token(tokens: list, dtype: type) -> int:
-    for i, t in enumerate(tokens):
+def _fromstring_raises() -> bool:
+    """Whether np.fromstring raises at a bad token (recent numpy) or warns and stops."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
         try:
-            dtype(t)
+            np.fromstring(b"1 x", dtype=np.float64, sep=" ")
+        except ValueError:
+            return True
+    return False
+
+
+_FROMSTRING_RAISES = _fromstring_raises()
+
+
+def _fromstring(text: bytes, dtype: type) -> np.ndarray | None:
+    """numpy's C parser (5-10x faster than splitting), or None if it stops at a bad token."""
+    try:
+        if _FROMSTRING_RAISES:  # no warning filters to touch (they are process-wide)
+            return np.fromstring(text, dtype=dtype, sep=" ")
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            values = np.fromstring(text, dtype=dtype, sep=" ")
+        return None if caught else values
+    except ValueError:
+        return None
+
+
+def _parse_text(text: bytes, count: int, dtype: type) -> np.ndarray:
+    """The ``count`` whitespace-separated numbers of ``text``; ValueError for anything else."""
+    if count:
+        values = _fromstring(text, dtype)
+        if values is not None and values.size == count:
+            return values
+    tokens = text.split()
+    if len(tokens) != count:
+        raise ValueError(f"expected {count} numbers, found {len(tokens)} fields")
+    return _parse(tokens, dtype)
+
+
+def _first_bad(tokens: list, convert: type) -> int:
+    for i, token in enumerate(tokens):
+        try:
+            convert(token)
         except ValueError:
             return i
     return -1
@@ -192,233 +247,39 @@ def _csr(sizes: np.ndarray) -> np.ndarray:
     return offsets
 
 
+def _face_of(offsets: np.ndarray, position: int) -> int:
+    """The face holding ``indices[position]``."""
+    return int(np.searchsorted(offsets, position, side="right")) - 1
+
+
 def _check_faces(
     path: str,
-    sizes: np.ndarray,
+    offsets: np.ndarray,
     indices: np.ndarray,
     n_vertices: int,
     where: Callable[[int], str],
+    as_written: np.ndarray | None = None,
 ) -> None:
-    """Raise for the first face of < 3 vertices or with an index outside [0, n)."""
-    small = np.flatnonzero(sizes < 3)
-    if small.size:
-        k = int(small[0])
-        raise _error(path, where(k), f"face {k} has {int(sizes[k])} vertices (at least 3 needed)")
+    """Raise for the first face of < 3 vertices or with an index outside [0, n).
+
+    ``as_written``: the indices as the file writes them (OBJ: 1-based or negative), for
+    the message.
+    """
+    _check_sizes(path, np.diff(offsets), where)
     bad = np.flatnonzero((indices < 0) | (indices >= n_vertices))
     if bad.size:
-        k = int(np.searchsorted(np.cumsum(sizes), bad[0], side="right"))
-        raise _error(
-            path,
-            where(k),
-            f"face {k} refers to vertex {int(indices[bad[0]])}, but the file has "
-            f"{n_vertices} vertices (valid: 0..{n_vertices - 1})",
-        )
-
-
-# --------------------------------------------------------------------------- OBJ
-
-# A `v` line: its first three fields (the groups are empty for a `v` line with fewer).
-_OBJ_V = re.compile(rb"^[ \t]*v(?:[ \t]+(\S+)[ \t]+(\S+)[ \t]+(\S+))?(?=[ \t]|$)", re.M)
-# An `f` line: everything after the keyword.
-_OBJ_F = re.compile(rb"^[ \t]*f(?=[ \t]|$)([^\n]*)", re.M)
-# A logical line continued with trailing backslashes over several physical lines.
-_OBJ_CONTINUED = re.compile(rb"^[^\n]*\\[ \t]*\n(?:[^\n]*\\[ \t]*\n)*[^\n]*", re.M)
-_OBJ_BACKSLASH_NEWLINE = re.compile(rb"\\[ \t]*\n")
-
-
-def _join_continued(m: re.Match) -> bytes:
-    # Join the physical lines and put the removed newlines after the logical line, so
-    # every later line keeps its line number (empty lines are ignored).
-    text = m.group(0)
-    return _OBJ_BACKSLASH_NEWLINE.sub(b" ", text) + b"\n" * text.count(b"\n")
-
-
-def _read_obj(path: str, data: bytes) -> _Arrays:
-    if b"\r" in data:
-        data = data.replace(b"\r\n", b"\n").replace(b"\r", b"\n")
-    if b"#" in data:  # comments run to the end of the line (a backslash there too)
-        data = re.sub(rb"#[^\n]*", b"", data)
-    if b"\\" in data:
-        data = _OBJ_CONTINUED.sub(_join_continued, data)
-
-    def v_line(k: int) -> str:
-        m = next(m for i, m in enumerate(_OBJ_V.finditer(data)) if i == k)
-        return f"line {_line_of(data, m.start())}"
-
-    def f_line(k: int) -> str:
-        m = next(m for i, m in enumerate(_OBJ_F.finditer(data)) if i == k)
-        return f"line {_line_of(data, m.start())}"
-
-    # vertices
-    rows = _OBJ_V.findall(data)
-    n = len(rows)
-    if n:
-        fields = np.array(rows, dtype=bytes)
-        short = np.flatnonzero(fields[:, 2] == b"")
-        if short.size:
-            raise _error(path, v_line(int(short[0])), "a vertex needs 3 coordinates")
-        try:
-            vertices = fields.astype(np.float64)
-        except ValueError:
-            flat = fields.ravel().tolist()
-            k = _first_bad_token(flat, float) // 3
-            raise _error(path, v_line(k), f"cannot parse vertex {k}: {rows[k]!r}") from None
-    else:
-        vertices = np.empty((0, 3), dtype=np.float64)
-
-    # faces
-    lines = _OBJ_F.findall(data)
-    m = len(lines)
-    text = b"\n".join(lines)
-    sizes = _token_counts(text, m) if m else np.empty(0, np.int64)
-    if b"/" in text:  # keep the position index of v/vt/vn, v//vn, v/vt
-        text = re.sub(rb"/\S*", b"", text)
-    tokens = text.split()
-    try:
-        if len(tokens) != int(sizes.sum()):  # an entry without a position, e.g. "/2"
-            raise ValueError
-        indices = _parse(tokens, np.int64)
-    except ValueError:
-        for k, line in enumerate(lines):
-            entries = line.split()
-            for entry in entries:
-                head = entry.split(b"/")[0]
-                try:
-                    int(head)
-                except ValueError:
-                    raise _error(
-                        path, f_line(k), f"face {k}: invalid vertex entry {entry.decode()!r}"
-                    ) from None
-        raise _error(path, "", "cannot parse the faces") from None  # pragma: no cover
-
-    offsets = _csr(sizes)
-    zero = np.flatnonzero(indices == 0)
-    if zero.size:
-        k = int(np.searchsorted(offsets, zero[0], side="right")) - 1
-        raise _error(path, f_line(k), f"face {k}: OBJ indices start at 1, got 0")
-    negative = indices < 0
-    if negative.any():
-        # relative index -j: the j-th vertex back from the last one defined before the face
-        v_pos = np.array([mv.start() for mv in _OBJ_V.finditer(data)], dtype=np.int64)
-        f_pos = np.array([mf.start() for mf in _OBJ_F.finditer(data)], dtype=np.int64)
-        defined = np.repeat(np.searchsorted(v_pos, f_pos), sizes)
-        indices = np.where(negative, indices + defined, indices - 1)
-    else:
-        indices = indices - 1
-    _check_faces(path, sizes, indices, n, f_line)
-    return vertices, offsets, indices
-
-
-# --------------------------------------------------------------------------- OFF
-
-_OFF_KEYWORD = re.compile(rb"^(ST)?(C)?(N)?(4)?(n)?OFF$")
-
-
-def _read_off(path: str, data: bytes) -> _Arrays:
-    if b"\r" in data:
-        data = data.replace(b"\r\n", b"\n").replace(b"\r", b"\n")
-    if b"#" in data:
-        data = re.sub(rb"#[^\n]*", b"", data)
-    lines = data.split(b"\n")
-    # (line number, text) of the non-empty lines
-    content = [(i + 1, ln) for i, ln in enumerate(lines) if ln and not ln.isspace()]
-    if not content:
-        raise _error(path, "", "empty OFF file")
-    head = content[0][1].split()
-    keyword = _OFF_KEYWORD.match(head[0])
-    extras = False  # vertex lines may carry colours, normals or texture coordinates
-    if keyword:
-        if keyword.group(4) or keyword.group(5):
-            raise _error(path, "line 1", f"{head[0].decode()} (4D/nD OFF) is not supported")
-        if b"BINARY" in head[1:]:
-            raise _error(path, "line 1", "binary OFF is not supported")
-        extras = any(keyword.group(i) for i in (1, 2, 3))
-        head = head[1:]
-        content = content[1:]
-    if not head:  # counts on the next line
-        if not content:
-            raise _error(path, "", "missing the vertex and face counts")
-        head = content[0][1].split()
-        content = content[1:]
-    counts_line = content[0][0] - 1 if content else len(lines)
-    try:
-        nv, nf = int(head[0]), int(head[1])
-        if nv < 0 or nf < 0:
-            raise ValueError
-    except (ValueError, IndexError):
-        raise _error(
-            path, f"line {counts_line}", "expected '<vertices> <faces> [<edges>]' counts"
-        ) from None
-
-    body = content[: nv + nf]
-    if len(body) < nv + nf or (not extras and nv and len(body[0][1].split()) != 3):
-        return _read_off_tokens(path, content, nv, nf)
-
-    # vertices: one per line, the first three fields
-    vlines = [ln for _, ln in body[:nv]]
-    vtext = b"\n".join(vlines)
-    counts = _token_counts(vtext, nv)
-    short = np.flatnonzero(counts < 3)
-    if short.size:
-        lineno = body[int(short[0])][0]
-        raise _error(path, f"line {lineno}", "a vertex needs 3 coordinates")
-    try:
-        if (counts == 3).all():
-            vertices = _parse(vtext.split(), np.float64).reshape(nv, 3)
+        j = int(bad[0])
+        k = _face_of(offsets, j)
+        if as_written is None:
+            index, valid = int(indices[j]), f"0..{n_vertices - 1}"
         else:
-            vertices = _parse([f for ln in vlines for f in ln.split()[:3]], np.float64)
-            vertices = vertices.reshape(nv, 3)
-    except ValueError:
-        for k, ln in enumerate(vlines):
-            if _first_bad_token(ln.split()[:3], float) >= 0:
-                raise _error(path, f"line {body[k][0]}", f"cannot parse vertex {k}") from None
-        raise  # pragma: no cover
-
-    # faces: "n i_1 ... i_n [colour]" one per line
-    flines = [ln for _, ln in body[nv:]]
-    ftext = b"\n".join(flines)
-    fcounts = _token_counts(ftext, nf)
-    empty = np.flatnonzero(fcounts == 0)  # cannot happen: blank lines were dropped
-    assert empty.size == 0
-    tokens = ftext.split()
-    try:
-        values = _parse(tokens, np.int64)
-    except ValueError:  # float colours after the indices
-        try:
-            values = _parse(tokens, np.float64)
-        except ValueError:
-            k = _first_bad_token(tokens, float)
-            line_k = int(np.searchsorted(np.cumsum(fcounts), k, side="right"))
-            raise _error(
-                path, f"line {body[nv + line_k][0]}", f"cannot parse {tokens[k].decode()!r}"
-            ) from None
-    first = _csr(fcounts)[:-1]
-    sizes = values[first]
-    where = lambda k: f"line {body[nv + k][0]}"  # noqa: E731
-    if values.dtype != np.int64 and not np.array_equal(sizes, np.floor(sizes)):
-        k = int(np.flatnonzero(sizes != np.floor(sizes))[0])
-        raise _error(path, where(k), f"face {k}: vertex count must be an integer")
-    sizes = sizes.astype(np.int64)
-    _check_sizes(path, sizes, where)
-    overrun = np.flatnonzero(sizes + 1 > fcounts)
-    if overrun.size:
-        k = int(overrun[0])
+            index, valid = int(as_written[j]), f"1..{n_vertices} or -1..-{n_vertices} (relative)"
         raise _error(
             path,
             where(k),
-            f"face {k} declares {int(sizes[k])} vertices but lists {int(fcounts[k]) - 1}",
+            f"face {k} refers to vertex {index}, but the file has {n_vertices} vertices "
+            f"(valid: {valid})",
         )
-    offsets = _csr(sizes)
-    gather = np.repeat(first + 1 - offsets[:-1], sizes) + np.arange(offsets[-1])
-    indices = values[gather]
-    if indices.dtype != np.int64:
-        if not np.array_equal(indices, np.floor(indices)):
-            j = int(np.flatnonzero(indices != np.floor(indices))[0])
-            k = int(np.searchsorted(offsets, j, side="right")) - 1
-            raise _error(path, where(k), f"face {k}: vertex indices must be integers")
-        indices = indices.astype(np.int64)
-    _check_faces(path, sizes, indices, nv, where)
-    return vertices, offsets, indices
 
 
 def _check_sizes(path: str, sizes: np.ndarray, where: Callable[[int], str]) -> None:
@@ -428,33 +289,236 @@ def _check_sizes(path: str, sizes: np.ndarray, where: Callable[[int], str]) -> N
         raise _error(path, where(k), f"face {k} has {int(sizes[k])} vertices (at least 3 needed)")
 
 
-def _read_off_tokens(path: str, content: list, nv: int, nf: int) -> _Arrays:
-    """OFF whose data is not one element per line: read it as a token stream."""
-    tokens = [t for _, ln in content for t in ln.split()]
-    if len(tokens) < 3 * nv:
-        raise _error(path, "", f"truncated: {nv} vertices declared, data ends early")
+class _LayoutError(InvalidInputError):
+    """The data does not have the one-element-per-line layout (OFF may use another)."""
+
+
+class _Rows:
+    """Text rows, one element per line; the tokens of all rows parsed at once."""
+
+    def __init__(self, path: str, rows: list, floats: bool) -> None:
+        self.path, self.rows = path, rows
+        text = b"\n".join(ln for _, ln in rows)
+        self.counts = _token_counts(text, len(rows))
+        self.first = _csr(self.counts)[:-1]  # index of each row's first token
+        for dtype in (np.float64,) if floats else (np.int64, np.float64):
+            try:
+                self.values = _parse_text(text, int(self.counts.sum()), dtype)
+                break
+            except ValueError:
+                pass
+        else:
+            tokens = text.split()
+            j = _first_bad(tokens, float)
+            row = int(np.searchsorted(np.cumsum(self.counts), j, side="right"))
+            raise _error(path, self.where(row), f"cannot parse {tokens[j].decode()!r}")
+
+    def where(self, k: int) -> str:
+        return f"line {self.rows[k][0]}"
+
+    def columns(self, columns: list, what: str) -> np.ndarray:
+        """Columns of a table whose rows have at least ``max(columns) + 1`` fields."""
+        short = np.flatnonzero(self.counts <= max(columns))
+        if short.size:
+            k = int(short[0])
+            raise _LayoutError(
+                f"{self.path}: {self.where(k)}: {what} {k} has {int(self.counts[k])} fields, "
+                f"expected at least {max(columns) + 1}"
+            )
+        return self.values[self.first[:, None] + np.asarray(columns)].astype(np.float64)
+
+    def lists(self, column: int, trailing: int | None) -> tuple:
+        """The list ``n v_1 .. v_n`` at ``column`` of every row, as CSR (offsets, values).
+
+        ``trailing``: the exact number of fields after the list, or None for any.
+        """
+        short = np.flatnonzero(self.counts <= column)
+        if short.size:
+            k = int(short[0])
+            raise _LayoutError(
+                f"{self.path}: {self.where(k)}: face {k} has {int(self.counts[k])} fields, "
+                f"expected the list at field {column + 1}"
+            )
+        sizes = self.values[self.first + column]
+        self._integers(sizes, lambda k: k, "a list length")
+        sizes = sizes.astype(np.int64)
+        _check_sizes(self.path, sizes, self.where)
+        needed = column + 1 + sizes + (trailing or 0)
+        bad = np.flatnonzero(
+            self.counts != needed if trailing is not None else self.counts < needed
+        )
+        if bad.size:
+            k = int(bad[0])
+            raise _LayoutError(
+                f"{self.path}: {self.where(k)}: face {k} lists {int(sizes[k])} vertices, so "
+                f"{'' if trailing is None else 'exactly '}{int(needed[k])} fields are "
+                f"expected, found {int(self.counts[k])}"
+            )
+        offsets = _csr(sizes)
+        values = self.values[np.repeat(self.first + column + 1 - offsets[:-1], sizes)
+                             + np.arange(offsets[-1])]  # fmt: skip
+        self._integers(values, lambda j: _face_of(offsets, j), "a vertex index")
+        return offsets, values.astype(np.int64)
+
+    def _integers(self, values: np.ndarray, row: Callable[[int], int], what: str) -> None:
+        if values.dtype.kind == "f":
+            bad = np.flatnonzero(values != np.floor(values))
+            if bad.size:
+                k = row(int(bad[0]))
+                raise _error(self.path, self.where(k), f"{what} must be an integer")
+
+
+# --------------------------------------------------------------------------- OBJ
+
+# A `v` line: its first three fields (empty for a `v` line with fewer).
+_OBJ_V = re.compile(rb"^[ \t]*v(?:[ \t]+(\S+[ \t]+\S+[ \t]+\S+))?(?=[ \t]|$)", re.M)
+# An `f` line: everything after the keyword.
+_OBJ_F = re.compile(rb"^[ \t]*f(?=[ \t]|$)([^\n]*)", re.M)
+# A logical line continued by trailing backslashes over several physical lines.
+_OBJ_CONTINUED = re.compile(rb"^[^\n]*\\[ \t]*\n(?:[^\n]*\\[ \t]*\n)*[^\n]*", re.M)
+_OBJ_BACKSLASH_NEWLINE = re.compile(rb"\\[ \t]*\n")
+
+
+def _join_continued(m: re.Match) -> bytes:
+    # One line, followed by the newlines it lost, so later lines keep their numbers.
+    text = m.group(0)
+    return _OBJ_BACKSLASH_NEWLINE.sub(b" ", text) + b"\n" * text.count(b"\n")
+
+
+def _read_obj(path: str, data: bytes) -> _Arrays:
+    data = _normalize_text(data)  # a comment's trailing backslash goes with the comment
+    if b"\\" in data:
+        data = _OBJ_CONTINUED.sub(_join_continued, data)
+
+    def line_of(pattern: re.Pattern) -> Callable[[int], str]:
+        def where(k: int) -> str:
+            for i, m in enumerate(pattern.finditer(data)):
+                if i == k:
+                    return f"line {_line_of(data, m.start())}"
+            raise AssertionError(k)  # pragma: no cover
+
+        return where
+
+    v_line, f_line = line_of(_OBJ_V), line_of(_OBJ_F)
+
+    rows = _OBJ_V.findall(data)
+    n = len(rows)
+    if b"" in rows:
+        raise _error(path, v_line(rows.index(b"")), "a vertex needs 3 coordinates")
     try:
-        vertices = _parse(tokens[: 3 * nv], np.float64).reshape(nv, 3)
-        rest = _parse(tokens[3 * nv :], np.int64)
+        vertices = _parse_text(b"\n".join(rows), 3 * n, np.float64).reshape(n, 3)
     except ValueError:
-        raise _error(
-            path, "", "cannot parse the data as an OFF token stream (3 coordinates per vertex)"
-        ) from None
-    sizes = np.empty(nf, dtype=np.int64)
-    pos = 0
-    for k in range(nf):
-        if pos >= len(rest):
-            raise _error(path, "", f"truncated: {nf} faces declared, data ends at face {k}")
-        sizes[k] = rest[pos]
-        if sizes[k] < 3:
-            raise _error(path, f"face {k}", f"face {k} has {sizes[k]} vertices (at least 3 needed)")
-        pos += 1 + int(sizes[k])
-    if pos > len(rest):
-        raise _error(path, "", f"truncated: data ends inside face {nf - 1}")
+        k = next(k for k, row in enumerate(rows) if _first_bad(row.split(), float) >= 0)
+        coords = rows[k].decode(errors="replace")
+        raise _error(path, v_line(k), f"cannot parse vertex {k}: {coords!r}") from None
+
+    lines = _OBJ_F.findall(data)
+    text = b"\n".join(lines)
+    sizes = _token_counts(text, len(lines))
     offsets = _csr(sizes)
-    first = offsets[:-1] + np.arange(1, nf + 1)
-    indices = rest[np.repeat(first - offsets[:-1], sizes) + np.arange(offsets[-1])]
-    _check_faces(path, sizes, indices, nv, lambda k: f"face {k}")
+    if b"/" in text:  # the position of v/vt/vn, v//vn, v/vt
+        text = re.sub(rb"/\S*", b"", text)
+    try:  # an entry without a position, such as "/2", leaves fewer numbers than entries
+        indices = _parse_text(text, int(offsets[-1]), np.int64)
+    except ValueError:
+        for k, line in enumerate(lines):
+            for entry in line.split():
+                if _first_bad([entry.split(b"/")[0]], int) == 0:
+                    raise _error(
+                        path, f_line(k), f"face {k}: bad vertex entry {entry.decode()!r}"
+                    ) from None
+        raise  # pragma: no cover
+
+    zero = np.flatnonzero(indices == 0)
+    if zero.size:
+        k = _face_of(offsets, int(zero[0]))
+        raise _error(path, f_line(k), f"face {k}: vertex index 0 (OBJ indices start at 1)")
+    written = indices
+    negative = written < 0
+    if negative.any():
+        # -j is the j-th vertex back from the last one defined before the face
+        v_at = np.array([m.start() for m in _OBJ_V.finditer(data)], dtype=np.int64)
+        f_at = np.array([m.start() for m in _OBJ_F.finditer(data)], dtype=np.int64)
+        defined = np.repeat(np.searchsorted(v_at, f_at), sizes)
+        indices = np.where(negative, written + defined, written - 1)
+    else:
+        indices = written - 1
+    _check_faces(path, offsets, indices, n, f_line, written)
+    return vertices, offsets, indices
+
+
+# --------------------------------------------------------------------------- OFF
+
+_OFF_KEYWORD = re.compile(rb"^(ST)?(C)?(N)?(4)?(n)?OFF$")
+
+
+def _read_off(path: str, data: bytes) -> _Arrays:
+    content = _content_lines(_normalize_text(data))
+    if not content:
+        raise _error(path, "", "empty OFF file")
+    lineno, head = content[0][0], content[0][1].split()
+    keyword = _OFF_KEYWORD.match(head[0])
+    if keyword:  # the keyword is optional
+        if keyword.group(4) or keyword.group(5):
+            name = head[0].decode()
+            raise _error(path, f"line {lineno}", f"{name} is not supported", NotSupportedError)
+        if b"BINARY" in head[1:]:
+            raise _error(path, f"line {lineno}", "binary OFF is not supported", NotSupportedError)
+        head, content = head[1:], content[1:]
+        if not head and content:  # the counts on a line of their own
+            lineno, head, content = content[0][0], content[0][1].split(), content[1:]
+    else:
+        content = content[1:]
+    try:
+        nv, nf = int(head[0]), int(head[1])
+        if nv < 0 or nf < 0:
+            raise ValueError
+    except (ValueError, IndexError):
+        raise _error(
+            path, f"line {lineno}", "expected the counts '<vertices> <faces> [<edges>]'"
+        ) from None
+    try:
+        return _read_off_lines(path, content, nv, nf)
+    except _LayoutError as e:
+        # The format is free: whitespace may separate elements instead of line breaks.
+        try:
+            vertices, offsets, indices = _read_off_tokens(path, content, nv, nf)
+        except (ValueError, IndexError):  # neither layout: report the line-based problem
+            raise InvalidInputError(str(e)) from None
+    _check_faces(path, offsets, indices, nv, lambda k: f"face {k}")
+    return vertices, offsets, indices
+
+
+def _read_off_lines(path: str, content: list, nv: int, nf: int) -> _Arrays:
+    """One vertex or face per line; fields after the coordinates or the list are skipped."""
+    if len(content) < nv + nf:
+        raise _LayoutError(
+            f"{path}: truncated: {nv} vertices and {nf} faces declared, "
+            f"{len(content)} lines of data found"
+        )
+    vertices = _Rows(path, content[:nv], floats=True).columns([0, 1, 2], "vertex")
+    faces = _Rows(path, content[nv : nv + nf], floats=False)
+    offsets, indices = faces.lists(0, trailing=None)
+    _check_faces(path, offsets, indices, nv, faces.where)
+    return vertices, offsets, indices
+
+
+def _read_off_tokens(path: str, content: list, nv: int, nf: int) -> _Arrays:
+    """OFF as one token stream: 3 coordinates per vertex, then ``n i_1 .. i_n`` per face
+    (indices not checked)."""
+    tokens = [t for _, ln in content for t in ln.split()]
+    vertices = _parse(tokens[: 3 * nv], np.float64).reshape(nv, 3)
+    rest = _parse(tokens[3 * nv :], np.int64)
+    sizes = np.empty(nf, dtype=np.int64)
+    at = 0
+    for k in range(nf):
+        sizes[k] = rest[at]  # IndexError when truncated, as wanted
+        at += 1 + max(int(rest[at]), 0)
+    if at != len(rest):
+        raise _LayoutError(f"{path}: {len(rest) - at} fields left after the faces")
+    offsets = _csr(sizes)
+    # face k's values follow its k + 1 length fields
+    indices = rest[np.arange(offsets[-1]) + np.repeat(np.arange(1, nf + 1), sizes)]
     return vertices, offsets, indices
 
 
@@ -464,51 +528,52 @@ _PLY_TYPES = {
     "char": "i1", "int8": "i1", "uchar": "u1", "uint8": "u1",
     "short": "i2", "int16": "i2", "ushort": "u2", "uint16": "u2",
     "int": "i4", "int32": "i4", "uint": "u4", "uint32": "u4",
-    "long": "i8", "int64": "i8", "ulong": "u8", "uint64": "u8",
+    "int64": "i8", "uint64": "u8",
     "float": "f4", "float32": "f4", "double": "f8", "float64": "f8",
 }  # fmt: skip
 _STRUCT = {"i1": "b", "u1": "B", "i2": "h", "u2": "H", "i4": "i", "u4": "I", "i8": "q", "u8": "Q"}
 
 
 class _Element:
+    """A PLY element: its name, row count, header line and properties."""
+
     def __init__(self, name: str, count: int, line: int) -> None:
-        self.name = name
-        self.count = count
-        self.line = line
-        # (name, value type, count type or None for a scalar)
-        self.props: list = []
+        self.name, self.count, self.line = name, count, line
+        self.props: list = []  # (name, value type, list length type or None)
 
     def index(self, name: str) -> int:
         return [p[0] for p in self.props].index(name)
+
+    @property
+    def lists(self) -> list:
+        return [i for i, p in enumerate(self.props) if p[2] is not None]
 
     def face_list(self) -> int:
         names = [p[0] for p in self.props]
         for wanted in ("vertex_indices", "vertex_index"):
             if wanted in names and self.props[names.index(wanted)][2] is not None:
                 return names.index(wanted)
-        lists = [i for i, p in enumerate(self.props) if p[2] is not None]
-        if len(lists) == 1:
-            return lists[0]
-        raise ValueError("face element has no 'vertex_indices' list property")
+        if len(self.lists) == 1:
+            return self.lists[0]
+        raise ValueError("the face element has no 'vertex_indices' list")
 
 
 def _ply_header(path: str, data: bytes) -> tuple:
     if not data.startswith(b"ply"):
-        raise _error(path, "line 1", "not a PLY file (expected 'ply')")
+        raise _error(path, "line 1", "not a PLY file (it must start with 'ply')")
     end = re.search(rb"(?:^|\n)end_header[ \t]*\r?\n", data)
     if end is None:
-        raise _error(path, "", "PLY header has no 'end_header' line")
+        raise _error(path, "", "the PLY header has no 'end_header' line")
     try:
         header = data[: end.start()].decode("ascii").splitlines()
     except UnicodeDecodeError:
-        raise _error(path, "", "PLY header is not ASCII") from None
+        raise _error(path, "", "the PLY header is not ASCII") from None
     encoding = None
     elements: list = []
     for lineno, line in enumerate(header[1:], start=2):
         words = line.split()
         if not words or words[0] in ("comment", "obj_info"):
             continue
-        where = f"header line {lineno}"
         try:
             if words[0] == "format":
                 if words[1] not in ("ascii", "binary_little_endian", "binary_big_endian"):
@@ -518,293 +583,271 @@ def _ply_header(path: str, data: bytes) -> tuple:
                 elements.append(_Element(words[1], int(words[2]), lineno))
                 if elements[-1].count < 0:
                     raise ValueError
-            elif words[0] == "property":
-                if not elements:
-                    raise ValueError
+            elif words[0] == "property" and elements:
                 if words[1] == "list":
-                    count_t, value_t = _PLY_TYPES[words[2]], _PLY_TYPES[words[3]]
-                    if count_t[0] == "f":
+                    count_type, value_type = _PLY_TYPES[words[2]], _PLY_TYPES[words[3]]
+                    if count_type[0] == "f":
                         raise ValueError
-                    elements[-1].props.append((words[4], value_t, count_t))
+                    elements[-1].props.append((words[4], value_type, count_type))
                 else:
                     elements[-1].props.append((words[2], _PLY_TYPES[words[1]], None))
             else:
                 raise ValueError
         except (ValueError, IndexError, KeyError):
-            raise _error(path, where, f"cannot parse {line.strip()!r}") from None
+            raise _error(path, f"header line {lineno}", f"cannot parse {line.strip()!r}") from None
     if encoding is None:
-        raise _error(path, "", "PLY header has no 'format' line")
+        raise _error(path, "", "the PLY header has no 'format' line")
     return encoding, elements, end.end()
 
 
 def _read_ply(path: str, data: bytes) -> _Arrays:
     encoding, elements, start = _ply_header(path, data)
-    names = [e.name for e in elements]
-    if "tristrips" in names:
-        raise _error(path, "", "PLY 'tristrips' elements are not supported")
-    vertex = elements[names.index("vertex")] if "vertex" in names else None
-    face = elements[names.index("face")] if "face" in names else None
+    vertex = next((e for e in elements if e.name == "vertex"), None)
+    face = next((e for e in elements if e.name == "face"), None)
+    if any(e.name == "tristrips" for e in elements):
+        raise _error(path, "", "PLY 'tristrips' elements are not supported", NotSupportedError)
     if vertex is not None:
         for c in "xyz":
             if c not in [p[0] for p in vertex.props] or vertex.props[vertex.index(c)][2]:
-                raise _error(
-                    path, f"header line {vertex.line}", f"vertex element has no scalar {c!r}"
-                )
+                raise _error(path, f"header line {vertex.line}", f"no vertex property {c!r}")
+            if vertex.lists and vertex.index(c) > vertex.lists[0]:
+                where = f"header line {vertex.line}"
+                message = "vertex x, y, z after a list property are not supported"
+                raise _error(path, where, message, NotSupportedError)
     if face is not None:
         try:
             face.face_list()
         except ValueError as e:
             raise _error(path, f"header line {face.line}", str(e)) from None
-    reader = _ply_ascii if encoding == "ascii" else _ply_binary
-    out = reader(path, data, start, elements, encoding)
+        if face.lists.index(face.face_list()) > 0:
+            where = f"header line {face.line}"
+            message = "a list property before the face's vertex list is not supported"
+            raise _error(path, where, message, NotSupportedError)
+    if encoding == "ascii":
+        out = _ply_ascii(path, data, start, elements, vertex, face)
+        where = out.pop("where")
+    else:
+        out = _ply_binary(path, data, start, elements, vertex, face, encoding)
+        where = lambda k: f"element 'face' row {k}"  # noqa: E731
     vertices = out.get("vertex", np.empty((0, 3), dtype=np.float64))
-    if face is None:
-        return vertices, np.zeros(1, dtype=np.int64), np.empty(0, dtype=np.int64)
-    sizes, indices = out["face"]
-    where = lambda k: f"element 'face' row {k}"  # noqa: E731
-    _check_faces(path, sizes, indices, len(vertices), where)
-    return vertices, _csr(sizes), indices
+    offsets, indices = out.get("face", (np.zeros(1, np.int64), np.empty(0, np.int64)))
+    _check_faces(path, offsets, indices, len(vertices), where)
+    return vertices, offsets, indices
 
 
-def _ply_binary(path: str, data: bytes, pos: int, elements: list, encoding: str) -> dict:
-    endian = "<" if encoding == "binary_little_endian" else ">"
-    u8 = np.frombuffer(data, dtype=np.uint8)
-    out: dict = {}
-    for el in elements:
-        wanted = el.name in ("vertex", "face")
-        target = el.face_list() if el.name == "face" else -1
-        has_lists = any(p[2] is not None for p in el.props)
-
-        def truncated(row: int) -> InvalidInputError:
-            return _error(
-                path,
-                f"element {el.name!r} row {row}",
-                f"file is truncated ({len(data)} bytes; element {el.name!r} has {el.count} "
-                "rows)",
-            )
-
-        # 1. Every row with the layout of the first one (all triangles, say): read the
-        #    element with one structured frombuffer and check the list counts.
-        layout = None
-        if el.count == 0:
-            layout = np.dtype([])
-        elif not has_lists:
-            layout = np.dtype([(f"p{i}", endian + p[1]) for i, p in enumerate(el.props)])
-        else:
-            fields, at = [], pos
-            for i, (_, value_t, count_t) in enumerate(el.props):
-                if count_t is None:
-                    fields.append((f"p{i}", endian + value_t))
-                    at += int(value_t[1])
-                    continue
-                if at + int(count_t[1]) > len(data):
-                    raise truncated(0)
-                n = int(np.frombuffer(data, endian + count_t, 1, at)[0])
-                if n < 0:
-                    raise _error(path, f"element {el.name!r} row 0", f"list length {n}")
-                fields += [(f"c{i}", endian + count_t), (f"p{i}", endian + value_t, (n,))]
-                at += int(count_t[1]) + n * int(value_t[1])
-            layout = np.dtype(fields)
-        rows = None
-        if layout is not None and pos + el.count * layout.itemsize <= len(data):
-            rows = np.frombuffer(data, layout, el.count, pos) if el.count else None
-            if has_lists and rows is not None:
-                for i, p in enumerate(el.props):
-                    if p[2] is not None and (rows[f"c{i}"] != layout[f"p{i}"].shape[0]).any():
-                        rows = None  # ragged
-                        break
-        if rows is not None or el.count == 0:
-            if wanted and el.name == "vertex":
-                out["vertex"] = _xyz(rows, el, lambda c: f"p{el.index(c)}")
-            elif wanted:
-                idx = rows[f"p{target}"] if rows is not None else np.empty((0, 0))
-                sizes = np.full(el.count, idx.shape[1] if idx.ndim == 2 else 0, np.int64)
-                out["face"] = (sizes, idx.astype(np.int64).ravel())
-            pos += el.count * layout.itemsize
-            continue
-        if not has_lists:
-            raise truncated(max(0, (len(data) - pos) // layout.itemsize))
-
-        # 2. Ragged lists: find where each row starts with a Python loop (~0.5 us a row),
-        #    then gather the wanted values with numpy.
-        segments = []  # (None, bytes) for scalars, (struct format, count bytes, value bytes, i)
-        for i, (_, value_t, count_t) in enumerate(el.props):
-            if count_t is None:
-                if segments and segments[-1][0] is None:
-                    segments[-1] = (None, segments[-1][1] + int(value_t[1]))
-                else:
-                    segments.append((None, int(value_t[1])))
-            else:
-                segments.append(
-                    (endian + _STRUCT[count_t], int(count_t[1]), int(value_t[1]), i)
-                )
-        row_start, list_start, list_len = [], [], []
-        row = 0
-        try:
-            unpack = struct.unpack_from
-            for row in range(el.count):
-                row_start.append(pos)
-                for seg in segments:
-                    if seg[0] is None:
-                        pos += seg[1]
-                        continue
-                    n = unpack(seg[0], data, pos)[0]
-                    if seg[3] == target:
-                        list_start.append(pos + seg[1])
-                        list_len.append(n)
-                    pos += seg[1] + n * seg[2]
-                    if n < 0:
-                        raise _error(path, f"element {el.name!r} row {row}", f"list length {n}")
-        except struct.error:
-            raise truncated(row) from None
-        if pos > len(data):
-            raise truncated(el.count - 1)
-        if el.name == "vertex":
-            first_list = next(i for i, p in enumerate(el.props) if p[2] is not None)
-            if any(el.index(c) > first_list for c in "xyz"):
-                raise _error(
-                    path,
-                    f"header line {el.line}",
-                    "x, y, z after a list property of varying length are not supported",
-                )
-            offset = {c: sum(int(p[1][1]) for p in el.props[: el.index(c)]) for c in "xyz"}
-            starts = np.asarray(row_start, dtype=np.int64)
-            out["vertex"] = np.column_stack(
-                [_gather(u8, starts + offset[c], endian + el.props[el.index(c)][1]) for c in "xyz"]
-            ).astype(np.float64)
-        elif el.name == "face":
-            sizes = np.asarray(list_len, dtype=np.int64)
-            value_t = endian + el.props[target][1]
-            item = np.dtype(value_t).itemsize
-            offsets = _csr(sizes)
-            within = np.arange(offsets[-1]) - np.repeat(offsets[:-1], sizes)
-            starts = np.repeat(np.asarray(list_start, dtype=np.int64), sizes) + within * item
-            out["face"] = (sizes, _gather(u8, starts, value_t).astype(np.int64))
-    return out
-
-
-def _gather(u8: np.ndarray, starts: np.ndarray, dtype: str) -> np.ndarray:
-    """Values of ``dtype`` at byte offsets ``starts`` of the byte array ``u8``."""
-    size = np.dtype(dtype).itemsize
-    raw = u8[starts[:, None] + np.arange(size)]
-    return np.ascontiguousarray(raw).view(dtype).ravel()
-
-
-def _xyz(rows: Optional[np.ndarray], el: _Element, field: Callable[[str], str]) -> np.ndarray:
-    if rows is None:
-        return np.empty((0, 3), dtype=np.float64)
-    return np.column_stack([rows[field(c)] for c in "xyz"]).astype(np.float64)
-
-
-def _ply_ascii(path: str, data: bytes, pos: int, elements: list, encoding: str) -> dict:
-    body = data[pos:]
-    if b"\r" in body:
-        body = body.replace(b"\r\n", b"\n").replace(b"\r", b"\n")
-    first_line = _line_of(data, pos)
-    lines = body.split(b"\n")
-    content = [(i + first_line, ln) for i, ln in enumerate(lines) if ln and not ln.isspace()]
-    out: dict = {}
+def _ply_ascii(path: str, data: bytes, start: int, elements: list, vertex, face) -> dict:
+    content = _content_lines(data[start:].replace(b"\r", b""), _line_of(data, start))
+    out: dict = {"where": lambda k: f"face {k}"}
     at = 0
     for el in elements:
-        rows = content[at : at + el.count]
-        at += el.count
+        rows, at = content[at : at + el.count], at + el.count
         if len(rows) < el.count:
             raise _error(
-                path,
-                f"element {el.name!r} row {len(rows)}",
-                f"file is truncated (element {el.name!r} has {el.count} rows)",
+                path, f"element {el.name!r} row {len(rows)}", "the file ends early (truncated)"
             )
-        if el.name not in ("vertex", "face"):
-            continue
-        where = lambda k, rows=rows: f"line {rows[k][0]}"  # noqa: E731
-        text = b"\n".join(ln for _, ln in rows)
-        counts = _token_counts(text, el.count)
-        tokens = text.split()
-        try:
-            values = _parse(tokens, np.float64)
-        except ValueError:
-            k = _first_bad_token(tokens, float)
-            row = int(np.searchsorted(np.cumsum(counts), k, side="right"))
-            raise _error(path, where(row), f"cannot parse {tokens[k].decode()!r}") from None
-        first = _csr(counts)[:-1]
-        lists = [i for i, p in enumerate(el.props) if p[2] is not None]
-        target = el.face_list() if el.name == "face" else None
-        # the property that ends the part of each row at fixed token positions
-        fixed = lists[0] if lists else len(el.props)
-        if el.name == "vertex":
-            cols = [el.index(c) for c in "xyz"]
-            if any(c > fixed for c in cols):
-                raise _error(
-                    path,
-                    f"header line {el.line}",
-                    "x, y, z after a list property are not supported",
-                )
-            need = fixed + 1 if lists else len(el.props)
-            short = np.flatnonzero(counts < need if lists else counts != need)
-            if short.size:
-                k = int(short[0])
-                raise _error(
-                    path, where(k), f"vertex {k} has {counts[k]} values, expected {need}"
-                )
-            out["vertex"] = values[first[:, None] + np.asarray(cols)]
-            continue
-        if target != fixed:
-            raise _error(
-                path,
-                f"header line {el.line}",
-                "a list property before the face's index list is not supported",
-            )
-        sizes_f = values[first + fixed] if el.count else np.empty(0)
-        if not np.array_equal(sizes_f, np.floor(sizes_f)):
-            k = int(np.flatnonzero(sizes_f != np.floor(sizes_f))[0])
-            raise _error(path, where(k), f"face {k}: list length must be an integer")
-        sizes = sizes_f.astype(np.int64)
-        _check_sizes(path, sizes, where)
-        after = len(el.props) - fixed - 1  # scalars after the list (if no other lists)
-        expected = fixed + 1 + sizes + (after if len(lists) == 1 else 0)
-        bad = np.flatnonzero(counts != expected if len(lists) == 1 else counts < expected)
-        if bad.size:
-            k = int(bad[0])
-            raise _error(
-                path, where(k), f"face {k} has {counts[k]} values, expected {expected[k]}"
-            )
-        offsets = _csr(sizes)
-        gather = np.repeat(first + fixed + 1 - offsets[:-1], sizes) + np.arange(offsets[-1])
-        idx = values[gather]
-        if not np.array_equal(idx, np.floor(idx)):
-            j = int(np.flatnonzero(idx != np.floor(idx))[0])
-            k = int(np.searchsorted(offsets, j, side="right")) - 1
-            raise _error(path, where(k), f"face {k}: vertex indices must be integers")
-        out["face"] = (sizes, idx.astype(np.int64))
+        if el is vertex:
+            table = _Rows(path, rows, floats=True)
+            columns = [el.index(c) for c in "xyz"]
+            if not el.lists:
+                bad = np.flatnonzero(table.counts != len(el.props))
+                if bad.size:
+                    k = int(bad[0])
+                    raise _error(
+                        path,
+                        table.where(k),
+                        f"vertex {k} has {int(table.counts[k])} fields, expected {len(el.props)}",
+                    )
+            try:
+                out["vertex"] = table.columns(columns, "vertex")
+            except _LayoutError as e:
+                raise InvalidInputError(str(e)) from None
+        elif el is face:
+            table = _Rows(path, rows, floats=False)
+            column = el.face_list()
+            trailing = len(el.props) - column - 1 if len(el.lists) == 1 else None
+            try:
+                out["face"] = table.lists(column, trailing)
+            except _LayoutError as e:
+                raise InvalidInputError(str(e)) from None
+            out["where"] = table.where
     return out
+
+
+def _ply_binary(
+    path: str, data: bytes, pos: int, elements: list, vertex, face, encoding: str
+) -> dict:
+    endian = "<" if encoding == "binary_little_endian" else ">"
+    out: dict = {}
+    for el in elements:
+        if el.count == 0:
+            continue
+
+        # 1. Rows all of the first row's layout (all triangles, say): one frombuffer.
+        layout = _row_layout(path, data, pos, el, endian)
+        rows = None
+        if pos + el.count * layout.itemsize <= len(data):
+            rows = np.frombuffer(data, layout, el.count, pos)
+            for i in el.lists:
+                if (rows[f"n{i}"] != layout[f"p{i}"].shape[0]).any():
+                    rows = None  # ragged
+                    break
+        if rows is not None:
+            pos += el.count * layout.itemsize
+            if el is vertex:
+                out["vertex"] = np.column_stack([rows[f"p{el.index(c)}"] for c in "xyz"])
+            elif el is face:
+                values = rows[f"p{el.face_list()}"]
+                offsets = np.arange(el.count + 1, dtype=np.int64) * values.shape[1]
+                out["face"] = (offsets, values.astype(np.int64).reshape(-1))
+            continue
+        if not el.lists:
+            row = (len(data) - pos) // layout.itemsize
+            raise _truncated(path, data, el, row)
+
+        # 2. Lists of varying length: a Python loop finds where each row starts.
+        pos = _ply_ragged(path, data, pos, el, vertex, face, endian, out)
+    out.setdefault("vertex", np.empty((0, 3)))
+    out["vertex"] = out["vertex"].astype(np.float64)
+    return out
+
+
+def _truncated(path: str, data: bytes, el: _Element, row: int) -> InvalidInputError:
+    return _error(
+        path,
+        f"element {el.name!r} row {row}",
+        f"the file is truncated ({len(data)} bytes; the element has {el.count} rows)",
+    )
+
+
+def _row_layout(path: str, data: bytes, pos: int, el: _Element, endian: str) -> np.dtype:
+    """The structured dtype of the row at ``pos``: fields p<i> (values) and n<i> (lengths)."""
+    fields = []
+    for i, (_, value_type, count_type) in enumerate(el.props):
+        if count_type is None:
+            fields.append((f"p{i}", endian + value_type))
+            pos += int(value_type[1])
+            continue
+        if pos + int(count_type[1]) > len(data):
+            raise _truncated(path, data, el, 0)
+        n = int(np.frombuffer(data, endian + count_type, 1, pos)[0])
+        if n < 0:
+            raise _error(path, f"element {el.name!r} row 0", f"negative list length {n}")
+        fields += [(f"n{i}", endian + count_type), (f"p{i}", endian + value_type, (n,))]
+        pos += int(count_type[1]) + n * int(value_type[1])
+    return np.dtype(fields)
+
+
+def _ply_ragged(
+    path: str, data: bytes, pos: int, el: _Element, vertex, face, endian: str, out: dict
+) -> int:
+    size = [int(p[1][1]) for p in el.props]  # bytes of a scalar, or of one list value
+    row_start: list = []  # of every row (vertex element only)
+    list_start: list = []  # of the first value of the face list, row by row
+    list_len: list = []
+    target = el.face_list() if el is face else -1
+    if len(el.lists) == 1 and el is not vertex:  # the usual layout, unrolled
+        i = el.lists[0]
+        count_type = el.props[i][2]
+        pre, count_size, post = sum(size[:i]), int(count_type[1]), sum(size[i + 1 :])
+        step, value_size, first = pre + count_size + post, size[i], pre + count_size
+        unpack = struct.Struct(endian + _STRUCT[count_type]).unpack_from
+        add_start, add_len = list_start.append, list_len.append
+        try:
+            for _ in range(el.count):
+                n = unpack(data, pos + pre)[0]
+                add_start(pos + first)
+                add_len(n)
+                pos += step + n * value_size
+        except struct.error:
+            pass
+        ends = np.asarray(list_start, np.int64) + np.asarray(list_len, np.int64) * value_size + post
+    else:
+        segments = []  # (None, bytes, -1) for a run of scalars, (format, bytes, i) for a list
+        for i, (_, _, count_type) in enumerate(el.props):
+            if count_type is not None:
+                segments.append((endian + _STRUCT[count_type], int(count_type[1]), i))
+            elif segments and segments[-1][0] is None:
+                segments[-1] = (None, segments[-1][1] + size[i], -1)
+            else:
+                segments.append((None, size[i], -1))
+        unpack = struct.unpack_from
+        try:
+            for _ in range(el.count):
+                row_start.append(pos)
+                for fmt, nbytes, i in segments:
+                    if fmt is None:
+                        pos += nbytes
+                        continue
+                    n = unpack(fmt, data, pos)[0]
+                    if i == target:
+                        list_start.append(pos + nbytes)
+                        list_len.append(n)
+                    pos += nbytes + max(n, 0) * size[i]
+            row_start.append(pos)
+        except struct.error:
+            pass
+        ends = np.asarray(row_start[1:], dtype=np.int64)
+    # the first row with a negative length, that does not fit, or whose length is cut off
+    negative = np.flatnonzero(np.asarray(list_len, dtype=np.int64) < 0)
+    short = np.flatnonzero(ends > len(data))
+    truncated = int(short[0]) if short.size else len(ends) if len(ends) < el.count else el.count
+    if negative.size and negative[0] <= truncated:
+        row = int(negative[0])
+        raise _error(path, f"element {el.name!r} row {row}", "negative list length")
+    if truncated < el.count:
+        raise _truncated(path, data, el, truncated)
+    if el is vertex:
+        starts = np.asarray(row_start[: el.count], dtype=np.int64)
+        out["vertex"] = np.column_stack(
+            [
+                _gather(data, starts + sum(size[: el.index(c)]), endian + el.props[el.index(c)][1])
+                for c in "xyz"
+            ]
+        )
+    elif el is face:
+        sizes = np.asarray(list_len, dtype=np.int64)
+        offsets = _csr(sizes)
+        value_type = endian + el.props[target][1]
+        within = np.arange(offsets[-1]) - np.repeat(offsets[:-1], sizes)
+        starts = np.repeat(np.asarray(list_start, dtype=np.int64), sizes)
+        starts += within * np.dtype(value_type).itemsize
+        out["face"] = (offsets, _gather(data, starts, value_type).astype(np.int64))
+    return pos
+
+
+def _gather(data: bytes, starts: np.ndarray, dtype: str) -> np.ndarray:
+    """The values of ``dtype`` whose bytes start at the offsets ``starts`` of ``data``."""
+    dt = np.dtype(dtype)
+    # element j of this unaligned, read-only view is the value starting at byte j
+    every_byte = np.ndarray((max(len(data) - dt.itemsize + 1, 0),), dt, data, strides=(1,))
+    return every_byte[starts]
 
 
 # --------------------------------------------------------------------------- STL
 
 
 def _read_stl(path: str) -> _Arrays:
-    import meshio  # a dependency; imported here so that the other formats do not need it
+    import meshio  # a dependency; imported here, as only STL needs it
     import meshio.stl
 
     try:
-        with warnings.catch_warnings(), np.errstate(over="ignore"):
-            # meshio's binary test `84 + num_triangles * 50` overflows a uint32 scalar
-            # for ASCII files under numpy 2 (harmless: it is only compared)
-            warnings.simplefilter("ignore", RuntimeWarning)
+        with np.errstate(over="ignore"):
+            # meshio's binary test `84 + num_triangles * 50` overflows a numpy uint32
+            # scalar for ASCII files under numpy 2; the result is only compared.
             mesh = meshio.stl.read(path)
     except (meshio.ReadError, ValueError, IndexError, UnicodeDecodeError) as e:
+        detail = f"{type(e).__name__}: {e}" if str(e) else type(e).__name__
         raise _error(
             path,
             "",
-            f"not a valid STL file (neither binary: size {os.path.getsize(path)} bytes "
-            f"is not 84 + 50 * triangles, nor ASCII: {type(e).__name__}: {e})",
+            f"not an STL file: not binary ({os.path.getsize(path)} bytes is not "
+            f"84 + 50 * triangles) and not ASCII ({detail})",
         ) from None
-    vertices = np.asarray(mesh.points, dtype=np.float64).reshape(-1, 3)
     triangles = [c.data for c in mesh.cells if c.type == "triangle"]
-    faces = np.concatenate(triangles) if triangles else np.empty((0, 3), np.int64)
-    faces = np.ascontiguousarray(faces, dtype=np.int64)
+    faces = np.concatenate(triangles) if triangles else np.empty((0, 3), dtype=np.int64)
+    vertices = np.asarray(mesh.points, dtype=np.float64).reshape(-1, 3)
     offsets = np.arange(0, 3 * len(faces) + 1, 3, dtype=np.int64)
-    return vertices, offsets, faces.ravel()
+    return vertices, offsets, np.ascontiguousarray(faces, dtype=np.int64).reshape(-1)
 
 
 _READERS = {"obj": _read_obj, "off": _read_off, "ply": _read_ply}
