@@ -42,7 +42,7 @@ endif()
 set(SHAPEQUERY_SOURCES
   cpp/src/error.cpp
   cpp/src/mesh.cpp
-  cpp/src/detail/edge_table.cpp
+  cpp/src/detail/vertex_links.cpp
   cpp/src/face_normals.cpp
   cpp/src/vertex_normals.cpp
   cpp/src/angle_deficits.cpp

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <string>
 
+#include "detail/checks.hpp"
 #include "shapequery/error.hpp"
 
 namespace shapequery {
@@ -35,36 +36,31 @@ void check_vertices(const MeshView& mesh) {
     }
 }
 
-[[noreturn]] void fail_index(const MeshView& mesh, index_t face, index_t value) {
-  if (value < 0)
-    fail("faces[" + std::to_string(face) + "] has a negative vertex index " +
-         std::to_string(value));
-  fail("faces[" + std::to_string(face) + "] refers to vertex " + std::to_string(value) +
-       ", outside [0, " + std::to_string(mesh.n_vertices) + ")");
-}
-
 }  // namespace
 
-void check_mesh(const MeshView& mesh) {
+namespace detail {
+
+void fail_face_index(const MeshView& mesh, index_t face) {
+  const index_t* idx = mesh.indices + mesh.face_begin(face);
+  for (index_t i = 0; i < mesh.face_size(face); ++i) {
+    const index_t value = idx[i];
+    if (value < 0)
+      fail("faces[" + std::to_string(face) + "] has a negative vertex index " +
+           std::to_string(value));
+    if (value >= mesh.n_vertices)
+      fail("faces[" + std::to_string(face) + "] refers to vertex " + std::to_string(value) +
+           ", outside [0, " + std::to_string(mesh.n_vertices) + ")");
+  }
+  fail("faces[" + std::to_string(face) + "]: invalid vertex index");
+}
+
+void check_mesh_layout(const MeshView& mesh) {
   check_vertices(mesh);
   if (mesh.n_faces < 0) fail("faces: negative count " + std::to_string(mesh.n_faces));
   if (mesh.n_faces > 0 && mesh.indices == nullptr) fail("faces: null index pointer");
-  const auto n = static_cast<std::uint64_t>(mesh.n_vertices);
-  const index_t* idx = mesh.indices;
-  if (mesh.is_triangle_mesh()) {
-    // Unsigned comparison catches negative indices too; OR-reduce, then locate.
-    const std::size_t count = static_cast<std::size_t>(mesh.n_faces) * 3;
-    bool bad = false;
-    for (std::size_t i = 0; i < count; ++i) bad |= static_cast<std::uint64_t>(idx[i]) >= n;
-    if (!bad) return;
-    for (std::size_t i = 0; i < count; ++i)
-      if (static_cast<std::uint64_t>(idx[i]) >= n)
-        fail_index(mesh, static_cast<index_t>(i / 3), idx[i]);
-    return;
-  }
+  if (mesh.is_triangle_mesh()) return;
   const index_t* off = mesh.offsets;
-  if (mesh.n_faces >= 0 && off[0] != 0)
-    fail("offsets[0] must be 0, got " + std::to_string(off[0]));
+  if (off[0] != 0) fail("offsets[0] must be 0, got " + std::to_string(off[0]));
   for (index_t f = 0; f < mesh.n_faces; ++f) {
     const index_t size = off[f + 1] - off[f];
     if (size < 3)
@@ -72,13 +68,21 @@ void check_mesh(const MeshView& mesh) {
            " vertices; a face needs at least 3" +
            (size < 0 ? " (offsets decrease at " + std::to_string(f + 1) + ")" : std::string()));
   }
-  const std::size_t count = static_cast<std::size_t>(off[mesh.n_faces]);
+}
+
+}  // namespace detail
+
+void check_mesh(const MeshView& mesh) {
+  detail::check_mesh_layout(mesh);
+  // Unsigned comparison catches negative indices too; OR-reduce, then locate.
+  const auto n = static_cast<std::uint64_t>(mesh.n_vertices);
+  const std::size_t count = static_cast<std::size_t>(mesh.n_corners());
   bool bad = false;
-  for (std::size_t i = 0; i < count; ++i) bad |= static_cast<std::uint64_t>(idx[i]) >= n;
+  for (std::size_t i = 0; i < count; ++i) bad |= static_cast<std::uint64_t>(mesh.indices[i]) >= n;
   if (!bad) return;
   for (index_t f = 0; f < mesh.n_faces; ++f)
-    for (index_t i = off[f]; i < off[f + 1]; ++i)
-      if (static_cast<std::uint64_t>(idx[i]) >= n) fail_index(mesh, f, idx[i]);
+    for (index_t i = mesh.face_begin(f); i < mesh.face_begin(f) + mesh.face_size(f); ++i)
+      if (static_cast<std::uint64_t>(mesh.indices[i]) >= n) detail::fail_face_index(mesh, f);
 }
 
 }  // namespace shapequery

@@ -3,81 +3,80 @@
 #include <vector>
 
 #include "detail/geometry.hpp"
+#include "detail/parallel.hpp"
 #include "shapequery/error.hpp"
-#include "shapequery/mesh.hpp"
+#include "detail/checks.hpp"
 
 namespace shapequery {
 namespace {
 
 using detail::Vec3;
 
-// Adds weight(face) * its unit normal to each corner's vertex, then normalises.
+// Adds weight * unit normal of every face in [begin, end) to its vertices' rows of `acc`.
 template <NormalWeighting W>
-void accumulate(const MeshView& mesh, Matrix<double, 3>& normals) {
-  std::vector<double> angles;
-  double* acc = normals.data.data();
-  detail::visit_faces(mesh, [&](index_t, index_t, const index_t* face, auto size) {
+void accumulate(const MeshView& mesh, index_t begin, index_t end, double* acc) {
+  std::vector<double> polygon_angles;
+  detail::visit_faces(mesh, begin, end, [&](index_t f, index_t, const index_t* face, auto size) {
+    detail::prefetch_face_rows(mesh, f + detail::prefetch_distance, acc, 3);
     const index_t k = size;
-    const Vec3 newell = detail::newell_vector(mesh.vertices, face, size);
-    if constexpr (W == NormalWeighting::area || W == NormalWeighting::area_per_vertex) {
-      // The Newell vector is already normal * (2 * area): no square root needed.
-      const Vec3 n = W == NormalWeighting::area ? newell : (1.0 / static_cast<double>(k)) * newell;
-      for (index_t i = 0; i < k; ++i) {
-        double* out = acc + 3 * face[i];
-        out[0] += n.x;
-        out[1] += n.y;
-        out[2] += n.z;
+    const auto add = [&](index_t i, double s, const Vec3& n) {
+      double* out = acc + 3 * face[i];
+      out[0] += s * n.x;
+      out[1] += s * n.y;
+      out[2] += s * n.z;
+    };
+    if constexpr (W == NormalWeighting::angle) {
+      double local[3];
+      double* theta = local;
+      if constexpr (!detail::is_triangle_size<decltype(size)>) {
+        if (polygon_angles.size() < static_cast<std::size_t>(k)) polygon_angles.resize(k);
+        theta = polygon_angles.data();
       }
+      const Vec3 n = detail::normalized_or_zero(
+          detail::newell_and_angles(mesh.vertices, face, size, theta));
+      for (index_t i = 0; i < k; ++i) add(i, theta[i], n);
     } else {
-      const Vec3 n = detail::normalized_or_zero(newell);
-      if constexpr (W == NormalWeighting::uniform) {
-        for (index_t i = 0; i < k; ++i) {
-          double* out = acc + 3 * face[i];
-          out[0] += n.x;
-          out[1] += n.y;
-          out[2] += n.z;
-        }
-      } else {
-        double local[3];
-        double* theta = local;
-        if constexpr (!detail::is_triangle_size<decltype(size)>) {
-          if (angles.size() < static_cast<std::size_t>(k)) angles.resize(k);
-          theta = angles.data();
-        }
-        detail::corner_angles(mesh.vertices, face, size, newell, theta);
-        for (index_t i = 0; i < k; ++i) {
-          double* out = acc + 3 * face[i];
-          out[0] += theta[i] * n.x;
-          out[1] += theta[i] * n.y;
-          out[2] += theta[i] * n.z;
-        }
-      }
+      const Vec3 newell = detail::newell_vector(mesh.vertices, face, size);
+      // The Newell vector is normal * (2 * area): area weights need no square root.
+      const Vec3 n = W == NormalWeighting::uniform ? detail::normalized_or_zero(newell) : newell;
+      const double s = W == NormalWeighting::area_per_vertex ? 1.0 / static_cast<double>(k) : 1.0;
+      for (index_t i = 0; i < k; ++i) add(i, s, n);
     }
   });
-  for (index_t v = 0; v < normals.rows; ++v) {
-    double* out = normals.row(v);
-    const Vec3 n = detail::normalized_or_zero({out[0], out[1], out[2]});
-    out[0] = n.x;
-    out[1] = n.y;
-    out[2] = n.z;
-  }
+}
+
+template <NormalWeighting W>
+Matrix<double, 3> weighted_normals(const MeshView& mesh) {
+  Matrix<double, 3> normals(mesh.n_vertices);
+  detail::parallel_scatter(mesh.n_faces, normals.data,
+                           [&](index_t begin, index_t end, double* acc) {
+                             accumulate<W>(mesh, begin, end, acc);
+                           });
+  detail::parallel_for(normals.rows, detail::worker_count(normals.rows),
+                       [&](int, index_t begin, index_t end) {
+                         for (index_t v = begin; v < end; ++v) {
+                           double* out = normals.row(v);
+                           const Vec3 n = detail::normalized_or_zero({out[0], out[1], out[2]});
+                           out[0] = n.x;
+                           out[1] = n.y;
+                           out[2] = n.z;
+                         }
+                       });
+  return normals;
 }
 
 }  // namespace
 
 Matrix<double, 3> vertex_normals(const MeshView& mesh, const VertexNormalsOptions& options) {
-  check_mesh(mesh);
-  Matrix<double, 3> normals(mesh.n_vertices);
+  detail::check_mesh_layout(mesh);
   switch (options.weighting) {
-    case NormalWeighting::uniform: accumulate<NormalWeighting::uniform>(mesh, normals); break;
-    case NormalWeighting::area: accumulate<NormalWeighting::area>(mesh, normals); break;
+    case NormalWeighting::uniform: return weighted_normals<NormalWeighting::uniform>(mesh);
+    case NormalWeighting::area: return weighted_normals<NormalWeighting::area>(mesh);
     case NormalWeighting::area_per_vertex:
-      accumulate<NormalWeighting::area_per_vertex>(mesh, normals);
-      break;
-    case NormalWeighting::angle: accumulate<NormalWeighting::angle>(mesh, normals); break;
-    default: throw InvalidInput("weighting: unknown NormalWeighting value");
+      return weighted_normals<NormalWeighting::area_per_vertex>(mesh);
+    case NormalWeighting::angle: return weighted_normals<NormalWeighting::angle>(mesh);
   }
-  return normals;
+  throw InvalidInput("weighting: unknown NormalWeighting value");
 }
 
 }  // namespace shapequery

@@ -82,9 +82,9 @@ class Mesh:
         return cls(np.asarray(vertices), np.asarray(faces))
 
     def _init(self, vertices: np.ndarray, offsets: np.ndarray | None, indices: np.ndarray) -> None:
-        if offsets is not None and offsets.shape[0] > 1:
+        if offsets is not None and offsets[0] == 0:
             sizes = np.diff(offsets)
-            if sizes.min() == 3 and sizes.max() == 3:
+            if sizes.size == 0 or (sizes.min() == 3 and sizes.max() == 3):
                 indices, offsets = indices.reshape(-1, 3), None  # all triangles: the fast path
         _core.check_mesh(vertices, offsets, indices)
         object.__setattr__(self, "_vertices", _frozen(vertices))

@@ -74,9 +74,19 @@ def faces_to_arrays(faces: Any, name: str = "faces") -> tuple[np.ndarray | None,
                 f"got {type(faces).__name__}"
             )
         faces = list(faces)
+        if not faces:
+            return None, np.zeros((0, 3), dtype=np.int64)
         sizes = [_face_size(face, name, i) for i, face in enumerate(faces)]
-        if sizes and all(s == sizes[0] for s in sizes):
-            array = np.asarray(faces)
+        for i, size in enumerate(sizes):
+            if size < 3:
+                raise InvalidInputError(
+                    f"{name}[{i}] has {size} vertices; a face needs at least 3"
+                )
+        if all(s == sizes[0] for s in sizes):
+            try:
+                array = np.asarray(faces)
+            except (ValueError, TypeError) as exc:
+                raise InvalidInputError(f"{name} must hold integer vertex indices: {exc}") from None
         else:
             return _ragged_to_csr(faces, sizes, name)
     if array.ndim == 1 and array.size == 0:
@@ -106,10 +116,18 @@ def _face_size(face: Any, name: str, i: int) -> int:
 def _ragged_to_csr(faces: list, sizes: list[int], name: str) -> tuple[np.ndarray, np.ndarray]:
     offsets = np.zeros(len(sizes) + 1, dtype=np.int64)
     np.cumsum(sizes, out=offsets[1:])
-    try:
-        flat = np.concatenate([np.asarray(face).reshape(-1) for face in faces])
-    except ValueError as exc:
-        raise InvalidInputError(f"{name}: {exc}") from None
+    arrays = []
+    for i, face in enumerate(faces):
+        try:
+            array = np.asarray(face)
+        except (ValueError, TypeError) as exc:
+            raise InvalidInputError(f"{name}[{i}] must be a sequence of vertex indices: {exc}") from None
+        if array.ndim != 1:
+            raise InvalidInputError(
+                f"{name}[{i}] must be a flat sequence of vertex indices, got shape {array.shape}"
+            )
+        arrays.append(array)
+    flat = np.concatenate(arrays)
     indices = index_array(flat, name)
     return offsets, indices
 

@@ -3,7 +3,12 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <type_traits>
+#include <utility>
+
+#include "detail/checks.hpp"
+#include "detail/parallel.hpp"
 
 #include "shapequery/types.hpp"
 
@@ -38,18 +43,40 @@ using TriangleSize = std::integral_constant<index_t, 3>;
 template <class K>
 constexpr bool is_triangle_size = std::is_same_v<std::decay_t<K>, TriangleSize>;
 
-/// Calls fn(face, corner_begin, indices_of_face, size) for every face, with
-/// `size` a compile-time 3 on triangle meshes so kernels unroll.
+/// Calls fn(face, corner_begin, indices_of_face, size) for faces [begin, end),
+/// with `size` a compile-time 3 on triangle meshes so kernels unroll. Checks
+/// every vertex index on the way (throwing InvalidInput for the first bad
+/// face), so queries need only check_mesh_layout up front, and fetches the
+/// vertices of faces a few steps ahead (see prefetch_face_rows).
 template <class Fn>
-void visit_faces(const MeshView& mesh, Fn&& fn) {
+void visit_faces(const MeshView& mesh, index_t begin, index_t end, Fn&& fn) {
+  const auto n = static_cast<std::uint64_t>(mesh.n_vertices);
   if (mesh.is_triangle_mesh()) {
-    for (index_t f = 0; f < mesh.n_faces; ++f) fn(f, 3 * f, mesh.indices + 3 * f, TriangleSize{});
+    for (index_t f = begin; f < end; ++f) {
+      prefetch_face_rows(mesh, f + prefetch_distance, mesh.vertices, 3);
+      const index_t* face = mesh.indices + 3 * f;
+      if ((static_cast<std::uint64_t>(face[0]) >= n) | (static_cast<std::uint64_t>(face[1]) >= n) |
+          (static_cast<std::uint64_t>(face[2]) >= n))
+        fail_face_index(mesh, f);
+      fn(f, 3 * f, face, TriangleSize{});
+    }
   } else {
-    for (index_t f = 0; f < mesh.n_faces; ++f) {
-      const index_t begin = mesh.offsets[f];
-      fn(f, begin, mesh.indices + begin, mesh.offsets[f + 1] - begin);
+    for (index_t f = begin; f < end; ++f) {
+      prefetch_face_rows(mesh, f + prefetch_distance, mesh.vertices, 3);
+      const index_t first = mesh.offsets[f];
+      const index_t k = mesh.offsets[f + 1] - first;
+      const index_t* face = mesh.indices + first;
+      bool bad = false;
+      for (index_t i = 0; i < k; ++i) bad |= static_cast<std::uint64_t>(face[i]) >= n;
+      if (bad) fail_face_index(mesh, f);
+      fn(f, first, face, k);
     }
   }
+}
+
+template <class Fn>
+void visit_faces(const MeshView& mesh, Fn&& fn) {
+  visit_faces(mesh, 0, mesh.n_faces, std::forward<Fn>(fn));
 }
 
 /// Newell vector sum_i (v_i - v_0) x (v_{i+1} - v_0): twice the vector area.
@@ -116,6 +143,47 @@ void corner_angles(const double* vertices, const index_t* face, K size, const Ve
     const double share = rest > 0 ? rest / undefined : 0.0;
     for (index_t i = 0; i < k; ++i)
       if (angles[i] < 0) angles[i] = share;
+  }
+}
+
+/// The Newell vector of a face and its interior angles in one go. On a
+/// triangle the three corners share one cross product (the Newell vector), and
+/// the angle opposite the longest edge, the largest, is pi minus the other two:
+/// one square root and two atan2 per triangle, with no loss of accuracy where
+/// it matters (small angles are computed directly).
+template <class K>
+Vec3 newell_and_angles(const double* vertices, const index_t* face, K size, double* angles) {
+  if constexpr (is_triangle_size<K>) {
+    const Vec3 p0 = position(vertices, face[0]), p1 = position(vertices, face[1]),
+               p2 = position(vertices, face[2]);
+    const Vec3 e0 = p1 - p0, e1 = p2 - p1, e2 = p0 - p2;
+    const Vec3 c = cross(e0, p2 - p0);
+    const double l0 = dot(e0, e0), l1 = dot(e1, e1), l2 = dot(e2, e2);
+    if (l0 == 0 || l1 == 0 || l2 == 0) {
+      corner_angles(vertices, face, size, c, angles);
+      return c;
+    }
+    const double s = norm(c);
+    const double d0 = -dot(e0, e2), d1 = -dot(e1, e0), d2 = -dot(e2, e1);
+    // corner i is opposite edge e_{i+1}
+    if (l1 >= l0 && l1 >= l2) {
+      angles[1] = std::atan2(s, d1);
+      angles[2] = std::atan2(s, d2);
+      angles[0] = pi - angles[1] - angles[2];
+    } else if (l2 >= l0) {
+      angles[0] = std::atan2(s, d0);
+      angles[2] = std::atan2(s, d2);
+      angles[1] = pi - angles[0] - angles[2];
+    } else {
+      angles[0] = std::atan2(s, d0);
+      angles[1] = std::atan2(s, d1);
+      angles[2] = pi - angles[0] - angles[1];
+    }
+    return c;
+  } else {
+    const Vec3 n = newell_vector(vertices, face, size);
+    corner_angles(vertices, face, size, n, angles);
+    return n;
   }
 }
 
