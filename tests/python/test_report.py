@@ -1,0 +1,106 @@
+"""``python -m shapequery report``: exits 0 and prints the Descartes / Gauss-Bonnet
+section, with numbers that agree with an independent count."""
+
+from __future__ import annotations
+
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import shapequery as sq
+from conftest import DATA_DIR, euler_characteristic, load_data_mesh
+
+
+def _run(*args: str) -> subprocess.CompletedProcess:
+    # the child must import the same shapequery as this process
+    env = dict(os.environ)
+    package_parent = str(Path(sq.__file__).resolve().parents[1])
+    env["PYTHONPATH"] = os.pathsep.join([package_parent, env.get("PYTHONPATH", "")])
+    return subprocess.run(
+        [sys.executable, "-m", "shapequery", *args],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=120,
+    )
+
+
+def _descartes(stdout: str) -> tuple[float, float]:
+    """(2*pi*chi, gauss_bonnet error) as printed."""
+    assert "Descartes / Gauss-Bonnet: sum of angle deficits against 2*pi*chi" in stdout
+    target = float(re.search(r"2\*pi\*chi\s+(\S+)\n", stdout).group(1))
+    error = float(re.search(r"sum \(gauss_bonnet\)\s+\S+\s+error (\S+)", stdout).group(1))
+    return target, error
+
+
+def test_report_on_the_demo_shape():
+    result = _run("report")
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.startswith("shapequery report: demo torus")
+    target, error = _descartes(result.stdout)
+    assert target == 0.0  # the torus: chi = 0
+    assert abs(error) < 1e-9
+    assert "genus              1" in result.stdout
+    assert "1152 - 2304 + 1152 = 0" in result.stdout
+
+
+def _loadable(path: Path) -> None:
+    """Skips while shapequery.load is still the placeholder."""
+    try:
+        sq.load(path)
+    except NotImplementedError:
+        pytest.skip("shapequery.load is not implemented yet")
+
+
+@pytest.fixture
+def tiny_off(tmp_path) -> Path:
+    path = tmp_path / "tetrahedron.off"
+    path.write_text(
+        "OFF\n4 4 0\n1 1 1\n1 -1 -1\n-1 1 -1\n-1 -1 1\n3 0 1 2\n3 0 3 1\n3 0 2 3\n3 1 3 2\n"
+    )
+    return path
+
+
+def test_report_on_a_small_file(tiny_off):
+    _loadable(tiny_off)
+    result = _run("report", str(tiny_off))
+    assert result.returncode == 0, result.stderr
+    target, error = _descartes(result.stdout)
+    assert target == pytest.approx(4 * np.pi) and abs(error) < 1e-12
+    assert "4 - 6 + 4 = 2" in result.stdout
+
+
+@pytest.mark.parametrize(
+    "name", ["trimesh/shared.STL", "libigl/halftunnel.off", "cgal/fused_vertices.off"]
+)
+def test_report_on_a_data_mesh(name):
+    path = DATA_DIR / name
+    if not path.is_file():
+        pytest.skip(f"{path} not found")
+    _loadable(path)
+    result = _run("report", str(path))
+    assert result.returncode == 0, result.stderr
+    d = load_data_mesh(name)
+    chi = euler_characteristic(d.offsets, d.indices)
+    target, error = _descartes(result.stdout)
+    assert target == pytest.approx(2 * np.pi * chi, rel=1e-10)
+    assert abs(error) < 1e-6  # halftunnel's quads are planar to ~1e-7
+    assert f"= {chi}\n" in result.stdout
+
+
+def test_report_on_a_missing_file(tmp_path, tiny_off):
+    _loadable(tiny_off)
+    result = _run("report", str(tmp_path / "no-such-mesh.off"))
+    assert result.returncode == 2
+    assert "shapequery report:" in result.stderr and "no-such-mesh.off" in result.stderr
+    assert result.stdout == ""
+
+
+def test_version():
+    result = _run("--version")
+    assert result.returncode == 0
+    assert result.stdout.strip() == sq.__version__
