@@ -31,6 +31,16 @@ settings.register_profile(
 )
 settings.load_profile("shapequery")
 
+
+def pytest_configure(config):
+    # When a property test fails, hypothesis's pytest plugin imports
+    # hypothesis.extra._patching -> libcst -> mypy_extensions, whose deprecated TypedDict
+    # warns; under the project's filterwarnings = error that becomes an INTERNALERROR
+    # which aborts the whole session instead of reporting the failure.
+    config.addinivalue_line(
+        "filterwarnings", "ignore:mypy_extensions.TypedDict is deprecated:DeprecationWarning"
+    )
+
 DATA_DIR = Path(__file__).resolve().parents[3] / "shared" / "data" / "meshes"
 MAX_BYTES = 5 * 1024 * 1024  # larger data files are skipped to keep the suite fast
 

@@ -433,7 +433,7 @@ BAD_MESHES = {
     "ragged nested garbage": (
         V4,
         [[0, 1, 2], [0, [1, 2], 3, 4]],
-        r"faces must hold integer vertex indices",
+        r"faces\[1\] must be a sequence of vertex indices",
     ),
 }
 
@@ -448,15 +448,8 @@ def test_bad_mesh_input(case):
         sq.face_normals((vertices, faces))
 
 
-@pytest.mark.xfail(
-    raises=AssertionError,
-    strict=True,
-    reason="BUG: a 2-D face in a ragged list is flattened by _validate._ragged_to_csr, so the "
-    "error is the binding's 'offsets[-1] must equal len(indices) = 10, got 7', an argument "
-    "the caller never passed, instead of naming faces[1]",
-)
 def test_two_dimensional_face_in_a_ragged_list():
-    with pytest.raises(sq.InvalidInputError, match=r"faces\[1\]"):
+    with pytest.raises(sq.InvalidInputError, match=r"faces\[1\] must be a flat sequence"):
         sq.Mesh(np.zeros((8, 3)), [[0, 1, 2, 3], [[0, 1], [2, 3], [1, 2]]])
 
 

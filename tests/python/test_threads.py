@@ -97,22 +97,28 @@ def test_threads_on_separate_meshes():
 @pytest.fixture(scope="module")
 def big_meshes():
     """Meshes large enough for several workers (the face loops split at 2 * 65536 faces,
-    the vertex loops at 2 * 32768 vertices): fertility (genus 4) subdivided twice, 144000
-    triangles, and a perturbed (non-planar) quad torus of 134400 faces and vertices."""
+    the vertex loops at 2 * 32768 vertices): fertility (genus 4) subdivided twice (144000
+    triangles) and three times (576000, up to 8 workers), and a perturbed (non-planar)
+    quad torus of 134400 faces and vertices."""
     d = load_data_mesh("libigl/fertility.off")
     v, f = subdivide(d.vertices, d.triangles, 2)
     v = v + np.random.default_rng(0).normal(scale=1e-3, size=v.shape)
+    v3, f3 = subdivide(v, f, 1)
     torus = sq.primitives.torus(major_segments=560, minor_segments=240)
     tv = torus.vertices + np.random.default_rng(1).normal(scale=1e-4, size=torus.vertices.shape)
-    return {"triangles": sq.Mesh(v, f), "quads": sq.Mesh.from_csr(tv, torus.offsets, torus.indices)}
+    return {
+        "triangles": sq.Mesh(v, f),
+        "more_triangles": sq.Mesh(v3, f3),
+        "quads": sq.Mesh.from_csr(tv, torus.offsets, torus.indices),
+    }
 
 
-WORKERS = ["1", "2", "3", "5"]
+WORKERS = ["1", "2", "3", "8"]
 
 
 @pytest.mark.parametrize(
     ("kind", "query"),
-    [("triangles", q) for q in sorted(QUERIES)]
+    [("more_triangles", q) for q in sorted(QUERIES)]
     + [("quads", q) for q in sorted(QUERIES) if "voronoi" not in q and q != "gaussian_curvature"],
 )
 def test_worker_count_does_not_change_results(big_meshes, kind, query, monkeypatch):
