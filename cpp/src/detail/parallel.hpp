@@ -14,7 +14,7 @@ namespace shapequery::detail {
 
 /// Workers worth starting for `work` items: one per core, at most one per
 /// `grain` items (threads cost tens of microseconds to start).
-/// SHAPEQUERY_NUM_THREADS, when set to a positive number, caps the count.
+/// SHAPEQUERY_NUM_THREADS, when set to a positive number, replaces the core count.
 inline int worker_count(index_t work, index_t grain = index_t{1} << 16) {
   unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   if (const char* cap = std::getenv("SHAPEQUERY_NUM_THREADS")) {
