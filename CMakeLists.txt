@@ -14,6 +14,7 @@ else()
 endif()
 option(SHAPEQUERY_BUILD_PYTHON "Build the Python extension module" ${_shapequery_python_default})
 option(SHAPEQUERY_BUILD_TESTS "Build the C++ tests (Catch2)" OFF)
+option(SHAPEQUERY_USE_LIBMVEC "Vectorised atan2 from glibc's libmvec where available" ON)
 option(SHAPEQUERY_NATIVE "Optimise for this machine's CPU (-march=native); off for portable builds" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -42,6 +43,7 @@ endif()
 set(SHAPEQUERY_SOURCES
   cpp/src/error.cpp
   cpp/src/mesh.cpp
+  cpp/src/detail/atan2_batch.cpp
   cpp/src/detail/vertex_links.cpp
   cpp/src/face_normals.cpp
   cpp/src/vertex_normals.cpp
@@ -81,6 +83,21 @@ else()
 endif()
 if(SHAPEQUERY_NATIVE)
   target_compile_options(shapequery PRIVATE -march=native)
+endif()
+if(SHAPEQUERY_USE_LIBMVEC)
+  # glibc >= 2.35 on x86-64 ships vector atan2; the corner angles use it.
+  include(CheckCXXSourceCompiles)
+  set(CMAKE_REQUIRED_LIBRARIES mvec)
+  check_cxx_source_compiles([=[
+    #include <immintrin.h>
+    extern "C" __m128d _ZGVbN2vv_atan2(__m128d, __m128d);
+    int main() { __m128d a = _mm_set1_pd(1.0); return (int)_mm_cvtsd_f64(_ZGVbN2vv_atan2(a, a)); }
+  ]=] SHAPEQUERY_HAVE_LIBMVEC)
+  unset(CMAKE_REQUIRED_LIBRARIES)
+  if(SHAPEQUERY_HAVE_LIBMVEC)
+    target_compile_definitions(shapequery PRIVATE SHAPEQUERY_HAVE_LIBMVEC)
+    target_link_libraries(shapequery PRIVATE mvec)
+  endif()
 endif()
 
 include(GenerateExportHeader)

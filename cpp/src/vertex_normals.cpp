@@ -15,34 +15,33 @@ using detail::Vec3;
 // Adds weight * unit normal of every face in [begin, end) to its vertices' rows of `acc`.
 template <NormalWeighting W>
 void accumulate(const MeshView& mesh, index_t begin, index_t end, double* acc) {
-  std::vector<double> polygon_angles;
-  detail::visit_faces(mesh, begin, end, [&](index_t f, index_t, const index_t* face, auto size) {
-    detail::prefetch_face_rows(mesh, f + detail::prefetch_distance, acc, 3);
-    const index_t k = size;
-    const auto add = [&](index_t i, double s, const Vec3& n) {
-      double* out = acc + 3 * face[i];
-      out[0] += s * n.x;
-      out[1] += s * n.y;
-      out[2] += s * n.z;
-    };
-    if constexpr (W == NormalWeighting::angle) {
-      double local[3];
-      double* theta = local;
-      if constexpr (!detail::is_triangle_size<decltype(size)>) {
-        if (polygon_angles.size() < static_cast<std::size_t>(k)) polygon_angles.resize(k);
-        theta = polygon_angles.data();
-      }
-      const Vec3 n = detail::normalized_or_zero(
-          detail::newell_and_angles(mesh.vertices, face, size, theta));
-      for (index_t i = 0; i < k; ++i) add(i, theta[i], n);
-    } else {
+  const auto add = [&](index_t vertex, double s, const Vec3& n) {
+    double* out = acc + 3 * vertex;
+    out[0] += s * n.x;
+    out[1] += s * n.y;
+    out[2] += s * n.z;
+  };
+  if constexpr (W == NormalWeighting::angle) {
+    detail::visit_faces_with_angles(
+        mesh, begin, end,
+        [&](index_t f, index_t, const index_t* face, auto size, const Vec3& newell,
+            const double* theta) {
+          detail::prefetch_face_rows(mesh, f + detail::prefetch_distance, acc, 3);
+          const index_t k = size;
+          const Vec3 n = detail::normalized_or_zero(newell);
+          for (index_t i = 0; i < k; ++i) add(face[i], theta[i], n);
+        });
+  } else {
+    detail::visit_faces(mesh, begin, end, [&](index_t f, index_t, const index_t* face, auto size) {
+      detail::prefetch_face_rows(mesh, f + detail::prefetch_distance, acc, 3);
+      const index_t k = size;
       const Vec3 newell = detail::newell_vector(mesh.vertices, face, size);
       // The Newell vector is normal * (2 * area): area weights need no square root.
       const Vec3 n = W == NormalWeighting::uniform ? detail::normalized_or_zero(newell) : newell;
       const double s = W == NormalWeighting::area_per_vertex ? 1.0 / static_cast<double>(k) : 1.0;
-      for (index_t i = 0; i < k; ++i) add(i, s, n);
-    }
-  });
+      for (index_t i = 0; i < k; ++i) add(face[i], s, n);
+    });
+  }
 }
 
 template <NormalWeighting W>

@@ -2,11 +2,14 @@
 // the interior angles at its corners. Private to the library.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
+#include "detail/atan2_batch.hpp"
 #include "detail/checks.hpp"
 #include "detail/parallel.hpp"
 
@@ -146,44 +149,84 @@ void corner_angles(const double* vertices, const index_t* face, K size, const Ve
   }
 }
 
-/// The Newell vector of a face and its interior angles in one go. On a
-/// triangle the three corners share one cross product (the Newell vector), and
-/// the angle opposite the longest edge, the largest, is pi minus the other two:
-/// one square root and two atan2 per triangle, with no loss of accuracy where
-/// it matters (small angles are computed directly).
+/// The Newell vector of a face and its interior angles in one go (polygons
+/// and the degenerate triangles of visit_faces_with_angles).
 template <class K>
 Vec3 newell_and_angles(const double* vertices, const index_t* face, K size, double* angles) {
-  if constexpr (is_triangle_size<K>) {
-    const Vec3 p0 = position(vertices, face[0]), p1 = position(vertices, face[1]),
-               p2 = position(vertices, face[2]);
-    const Vec3 e0 = p1 - p0, e1 = p2 - p1, e2 = p0 - p2;
-    const Vec3 c = cross(e0, p2 - p0);
-    const double l0 = dot(e0, e0), l1 = dot(e1, e1), l2 = dot(e2, e2);
-    if (l0 == 0 || l1 == 0 || l2 == 0) {
-      corner_angles(vertices, face, size, c, angles);
-      return c;
+  const Vec3 n = newell_vector(vertices, face, size);
+  corner_angles(vertices, face, size, n, angles);
+  return n;
+}
+
+/// Calls fn(face, corner_begin, indices_of_face, size, newell, angles) for faces
+/// [begin, end): the face's Newell vector and its interior angles (see
+/// corner_angles), computed once for every query that weighs corners by angle.
+///
+/// Triangles go in blocks. A triangle's corners share one cross product (its
+/// Newell vector), and the angle opposite the longest edge, the largest, is pi
+/// minus the other two (small angles are computed directly, so nothing is lost
+/// where it matters): one square root and two atan2 per triangle. The atan2
+/// calls of a block run in a loop of their own, apart from the gathers and the
+/// caller's scatter, vectorised (atan2_batch), so the memory accesses of
+/// neighbouring faces overlap instead of waiting behind the library calls.
+template <class Fn>
+void visit_faces_with_angles(const MeshView& mesh, index_t begin, index_t end, Fn&& fn) {
+  if (!mesh.is_triangle_mesh()) {
+    std::vector<double> angles;
+    visit_faces(mesh, begin, end, [&](index_t f, index_t first, const index_t* face, index_t k) {
+      if (angles.size() < static_cast<std::size_t>(k)) angles.resize(static_cast<std::size_t>(k));
+      const Vec3 n = newell_and_angles(mesh.vertices, face, k, angles.data());
+      fn(f, first, face, k, n, angles.data());
+    });
+    return;
+  }
+  constexpr int block = 64;
+  Vec3 newell[block];
+  double y[2 * block], x[2 * block], atan[2 * block], angles[3 * block];
+  signed char derived[block];  // the corner whose angle is pi minus the others; -1: all known
+  for (index_t f0 = begin; f0 < end; f0 += block) {
+    const int count = static_cast<int>(std::min<index_t>(block, end - f0));
+    // visit_faces instantiates both face kinds; only triangles reach this one.
+    visit_faces(mesh, f0, f0 + count, [&](index_t f, index_t, const index_t* face, auto size) {
+      if constexpr (is_triangle_size<decltype(size)>) {
+      const int j = static_cast<int>(f - f0);
+      const Vec3 p0 = position(mesh.vertices, face[0]), p1 = position(mesh.vertices, face[1]),
+                 p2 = position(mesh.vertices, face[2]);
+      const Vec3 e0 = p1 - p0, e1 = p2 - p1, e2 = p0 - p2;
+      const Vec3 c = cross(e0, p2 - p0);
+      newell[j] = c;
+      const double l0 = dot(e0, e0), l1 = dot(e1, e1), l2 = dot(e2, e2);
+      if (l0 == 0 || l1 == 0 || l2 == 0) {  // coincident corners: corner_angles' convention
+        corner_angles(mesh.vertices, face, TriangleSize{}, c, angles + 3 * j);
+        derived[j] = -1;
+        y[2 * j] = y[2 * j + 1] = 0;
+        x[2 * j] = x[2 * j + 1] = 1;
+        return;
+      }
+      const double s = norm(c);
+      const double d[3] = {-dot(e0, e2), -dot(e1, e0), -dot(e2, e1)};
+      // corner i is opposite edge e_{i+1}
+      const int big = (l1 >= l0 && l1 >= l2) ? 0 : (l2 >= l0 ? 1 : 2);
+      const int a = big == 0 ? 1 : 0, b = big == 2 ? 1 : 2;
+      derived[j] = static_cast<signed char>(big);
+      y[2 * j] = y[2 * j + 1] = s;
+      x[2 * j] = d[a];
+      x[2 * j + 1] = d[b];
+      }
+    });
+    atan2_batch(y, x, atan, 2 * count);
+    for (int j = 0; j < count; ++j) {
+      double* theta = angles + 3 * j;
+      const int big = derived[j];
+      if (big >= 0) {
+        const int a = big == 0 ? 1 : 0, b = big == 2 ? 1 : 2;
+        theta[a] = atan[2 * j];
+        theta[b] = atan[2 * j + 1];
+        theta[big] = pi - theta[a] - theta[b];
+      }
+      const index_t f = f0 + j;
+      fn(f, 3 * f, mesh.indices + 3 * f, TriangleSize{}, newell[j], theta);
     }
-    const double s = norm(c);
-    const double d0 = -dot(e0, e2), d1 = -dot(e1, e0), d2 = -dot(e2, e1);
-    // corner i is opposite edge e_{i+1}
-    if (l1 >= l0 && l1 >= l2) {
-      angles[1] = std::atan2(s, d1);
-      angles[2] = std::atan2(s, d2);
-      angles[0] = pi - angles[1] - angles[2];
-    } else if (l2 >= l0) {
-      angles[0] = std::atan2(s, d0);
-      angles[2] = std::atan2(s, d2);
-      angles[1] = pi - angles[0] - angles[2];
-    } else {
-      angles[0] = std::atan2(s, d0);
-      angles[1] = std::atan2(s, d1);
-      angles[2] = pi - angles[0] - angles[1];
-    }
-    return c;
-  } else {
-    const Vec3 n = newell_vector(vertices, face, size);
-    corner_angles(vertices, face, size, n, angles);
-    return n;
   }
 }
 

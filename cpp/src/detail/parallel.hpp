@@ -91,7 +91,12 @@ inline void prefetch_face_rows(const MeshView& mesh, index_t face, const double*
   if (face < mesh.n_faces) {
     const index_t* idx = mesh.indices + mesh.face_begin(face);
     const index_t k = mesh.face_size(face);
-    for (index_t i = 0; i < k && i < 4; ++i) __builtin_prefetch(rows + width * idx[i]);
+    // A row may straddle two cache lines (3 doubles at 24-byte strides): fetch both ends.
+    for (index_t i = 0; i < k && i < 4; ++i) {
+      const double* row = rows + width * idx[i];
+      __builtin_prefetch(row);
+      __builtin_prefetch(row + width - 1);
+    }
   }
 #else
   (void)mesh;

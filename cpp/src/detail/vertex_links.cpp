@@ -1,6 +1,8 @@
 #include "detail/vertex_links.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <limits>
 #include <memory>
 
 #include "detail/disjoint_sets.hpp"
@@ -14,18 +16,23 @@ namespace {
 // The corners of every vertex, grouped by a parallel counting sort, each as
 // the previous and next vertex of its face (and the face, when asked): the
 // per-vertex pass then reads its corners contiguously instead of chasing
-// faces all over the index array.
-struct LinkCorner {
-  index_t prev, next;
+// faces all over the index array. Vertex ids are stored as T: 32 bits when
+// they fit, which halves the traffic of the two passes that dominate.
+// A corner as its vertex sees it.
+template <class T>
+struct Slot {
+  T prev, next;
 };
 
+template <class S>
 struct VertexCorners {
-  std::vector<index_t> first;              // n_vertices + 1
-  std::unique_ptr<LinkCorner[]> corners;   // every slot is written
-  std::unique_ptr<index_t[]> faces;        // the corner's face; only with faces
+  std::vector<index_t> first;         // n_vertices + 1
+  std::unique_ptr<S[]> slots;         // every slot is written
+  std::unique_ptr<index_t[]> faces;   // the corner's face; only with faces
 };
 
-VertexCorners group_corners(const MeshView& mesh, bool with_faces) {
+template <class S>
+VertexCorners<S> group_corners(const MeshView& mesh, bool with_faces) {
   const index_t n = mesh.n_vertices;
   const int workers = worker_count(mesh.n_faces);
   std::vector<std::vector<index_t>> cursor(static_cast<std::size_t>(workers));
@@ -37,7 +44,7 @@ VertexCorners group_corners(const MeshView& mesh, bool with_faces) {
       for (index_t i = 0; i < k; ++i) ++count[face[i]];
     });
   });
-  VertexCorners grouped;
+  VertexCorners<S> grouped;
   grouped.first.resize(static_cast<std::size_t>(n) + 1);
   index_t running = 0;
   for (index_t v = 0; v < n; ++v) {
@@ -49,31 +56,38 @@ VertexCorners group_corners(const MeshView& mesh, bool with_faces) {
     }
   }
   grouped.first[n] = running;
-  grouped.corners.reset(new LinkCorner[static_cast<std::size_t>(running)]);
+  grouped.slots.reset(new S[static_cast<std::size_t>(running)]);
   if (with_faces) grouped.faces.reset(new index_t[static_cast<std::size_t>(running)]);
-  LinkCorner* out = grouped.corners.get();
+  S* out = grouped.slots.get();
   index_t* faces_out = grouped.faces.get();
+  using T = decltype(S::prev);
   parallel_for(mesh.n_faces, workers, [&](int w, index_t begin, index_t end) {
     index_t* slot = cursor[w].data();
     visit_faces(mesh, begin, end, [&](index_t f, index_t, const index_t* face, auto size) {
       const index_t k = size;
       for (index_t i = 0; i < k; ++i) {
-        const index_t at = slot[face[i]]++;
-        out[at] = LinkCorner{face[i == 0 ? k - 1 : i - 1], face[i + 1 < k ? i + 1 : 0]};
-        if (with_faces) faces_out[at] = f;
+        S& to = out[slot[face[i]]++];
+        to.prev = static_cast<T>(face[i == 0 ? k - 1 : i - 1]);
+        to.next = static_cast<T>(face[i + 1 < k ? i + 1 : 0]);
+        if (with_faces) faces_out[&to - out] = f;
       }
     });
   });
   return grouped;
 }
 
-// One end of a link edge seen from the centre vertex: the neighbour, whether
-// the face runs centre -> neighbour (outgoing) or neighbour -> centre, and the corner.
-struct LinkEnd {
-  index_t neighbour;
-  index_t corner;  // position in the vertex's corner group
-  bool outgoing;
-};
+template <class X>
+void insertion_sort(X* first, X* last) {
+  for (X* i = first + 1; i < last; ++i) {
+    const X x = *i;
+    X* j = i;
+    while (j > first && x < *(j - 1)) {
+      *j = *(j - 1);
+      --j;
+    }
+    *j = x;
+  }
+}
 
 struct Partial {
   index_t edges = 0, boundary_edges = 0, non_manifold_edges = 0;
@@ -81,57 +95,47 @@ struct Partial {
   std::vector<index_t> boundary, face_pairs;
 };
 
-}  // namespace
-
-VertexLinks vertex_links(const MeshView& mesh, const VertexLinksOptions& options) {
+template <class S>
+VertexLinks links_of(const MeshView& mesh, const VertexLinksOptions& options) {
+  using T = decltype(S::prev);
   const index_t n = mesh.n_vertices;
-  const VertexCorners grouped = group_corners(mesh, options.face_pairs);
+  const VertexCorners<S> grouped = group_corners<S>(mesh, options.face_pairs);
 
   VertexLinks links;
   links.degree.assign(static_cast<std::size_t>(n), 0);
+
   if (options.fans) links.fans.assign(static_cast<std::size_t>(n), 0);
   const int workers = worker_count(n, index_t{1} << 15);
   std::vector<Partial> partial(static_cast<std::size_t>(workers));
 
   parallel_for(n, workers, [&](int w, index_t begin, index_t end) {
     Partial& part = partial[w];
-    std::vector<LinkEnd> ends;
-    std::vector<index_t> unique, link_a, link_b;
+    // One key per end of a link edge: 2 * neighbour + 1 if the face runs from
+    // the centre to the neighbour. Sorted, the ends of one edge are adjacent.
+    std::vector<std::uint64_t> keys;
+    std::vector<index_t> unique;
+    std::vector<std::pair<index_t, index_t>> by_neighbour;  // (neighbour, face): face pairs only
     for (index_t v = begin; v < end; ++v) {
       const index_t offset = grouped.first[v];
-      const LinkCorner* corners = grouped.corners.get() + offset;
+      const S* link = grouped.slots.get() + offset;
       const index_t count = grouped.first[v + 1] - offset;
       if (count == 0) continue;
-      ends.clear();
+      keys.resize(static_cast<std::size_t>(2 * count));
       for (index_t i = 0; i < count; ++i) {
-        ends.push_back({corners[i].next, i, true});
-        ends.push_back({corners[i].prev, i, false});
+        keys[2 * i] = 2 * static_cast<std::uint64_t>(link[i].prev);          // prev -> v
+        keys[2 * i + 1] = 2 * static_cast<std::uint64_t>(link[i].next) + 1;  // v -> next
       }
-      // Group the ends by neighbour: insertion sort for the usual handful.
-      const auto before = [](const LinkEnd& x, const LinkEnd& y) {
-        return x.neighbour < y.neighbour ||
-               (x.neighbour == y.neighbour && x.corner < y.corner);
-      };
-      if (ends.size() > 32) {
-        std::sort(ends.begin(), ends.end(), before);
-      } else {
-        for (std::size_t i = 1; i < ends.size(); ++i) {
-          const LinkEnd x = ends[i];
-          std::size_t j = i;
-          while (j > 0 && before(x, ends[j - 1])) {
-            ends[j] = ends[j - 1];
-            --j;
-          }
-          ends[j] = x;
-        }
-      }
+      if (keys.size() > 32) std::sort(keys.begin(), keys.end());
+      else insertion_sort(keys.data(), keys.data() + keys.size());
+
       index_t degree = 0;
       unique.clear();
-      for (std::size_t i = 0; i < ends.size();) {
-        const index_t u = ends[i].neighbour;
+      for (std::size_t i = 0; i < keys.size();) {
+        const auto u = static_cast<index_t>(keys[i] >> 1);
         std::size_t j = i;
         index_t out = 0, in = 0;
-        for (; j < ends.size() && ends[j].neighbour == u; ++j) (ends[j].outgoing ? out : in) += 1;
+        for (; j < keys.size() && static_cast<index_t>(keys[j] >> 1) == u; ++j)
+          (keys[j] & 1 ? out : in) += 1;
         unique.push_back(u);
         if (u == v) {
           // An edge (v, v): each of its half-edges shows up at both ends.
@@ -155,16 +159,33 @@ VertexLinks vertex_links(const MeshView& mesh, const VertexLinksOptions& options
             } else if (faces > 2) {
               ++part.non_manifold_edges;
             }
-            if (options.face_pairs)
-              for (std::size_t k = i + 1; k < j; ++k) {
-                part.face_pairs.push_back(grouped.faces[offset + ends[i].corner]);
-                part.face_pairs.push_back(grouped.faces[offset + ends[k].corner]);
-              }
           }
         }
         i = j;
       }
       links.degree[v] = degree;
+
+      if (options.face_pairs) {
+        // Faces sharing an edge (v, u) with u > v: each corner of v is on the
+        // edges to its prev and its next.
+        by_neighbour.clear();
+        for (index_t i = 0; i < count; ++i) {
+          const index_t face = grouped.faces[offset + i];
+          for (int end_of = 0; end_of < 2; ++end_of) {
+            const auto u = static_cast<index_t>(end_of ? link[i].next : link[i].prev);
+            if (u > v) by_neighbour.emplace_back(u, face);
+          }
+        }
+        std::sort(by_neighbour.begin(), by_neighbour.end());
+        for (std::size_t i = 0; i < by_neighbour.size();) {
+          std::size_t j = i + 1;
+          for (; j < by_neighbour.size() && by_neighbour[j].first == by_neighbour[i].first; ++j) {
+            part.face_pairs.push_back(by_neighbour[i].second);
+            part.face_pairs.push_back(by_neighbour[j].second);
+          }
+          i = j;
+        }
+      }
       if (!options.fans) continue;
       // Fans: components of the link graph whose nodes are the neighbours and
       // whose edges are the corners (prev -- next).
@@ -173,11 +194,12 @@ VertexLinks vertex_links(const MeshView& mesh, const VertexLinksOptions& options
         continue;
       }
       DisjointSets sets(static_cast<index_t>(unique.size()));
-      const auto local = [&](index_t u) {
-        return static_cast<index_t>(std::lower_bound(unique.begin(), unique.end(), u) -
-                                    unique.begin());
+      const auto local = [&](T u) {
+        return static_cast<index_t>(
+            std::lower_bound(unique.begin(), unique.end(), static_cast<index_t>(u)) -
+            unique.begin());
       };
-      for (index_t i = 0; i < count; ++i) sets.unite(local(corners[i].prev), local(corners[i].next));
+      for (index_t i = 0; i < count; ++i) sets.unite(local(link[i].prev), local(link[i].next));
       std::int32_t fans = 0;
       for (index_t i = 0; i < static_cast<index_t>(unique.size()); ++i) fans += sets.is_root(i);
       links.fans[v] = fans;
@@ -194,6 +216,14 @@ VertexLinks vertex_links(const MeshView& mesh, const VertexLinksOptions& options
                             part.face_pairs.end());
   }
   return links;
+}
+
+}  // namespace
+
+VertexLinks vertex_links(const MeshView& mesh, const VertexLinksOptions& options) {
+  const bool narrow = mesh.n_vertices <= std::numeric_limits<std::uint32_t>::max();
+  return narrow ? links_of<Slot<std::uint32_t>>(mesh, options)
+                : links_of<Slot<index_t>>(mesh, options);
 }
 
 }  // namespace shapequery::detail
