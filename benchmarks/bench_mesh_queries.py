@@ -40,7 +40,10 @@ from typing import Any, Callable
 
 import numpy as np
 
-DEFAULT_MESH = "/work/shared/data/meshes/derived/armadillo_sub2.ply"
+# ../shared beside the checkout (as CI lays it out)
+DEFAULT_MESH = str(
+    Path(__file__).resolve().parents[2] / "shared" / "data" / "meshes" / "derived" / "armadillo_sub2.ply"
+)
 FALLBACK_ICOSPHERE = 8  # 1,310,720 faces: about the size of the default mesh
 REPO = Path(__file__).resolve().parent.parent
 PEER_NAMES = ("trimesh", "igl", "open3d")
