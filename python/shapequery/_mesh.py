@@ -50,6 +50,9 @@ class Mesh:
     """
 
     __slots__ = ("_vertices", "_offsets", "_indices")
+    _vertices: np.ndarray
+    _offsets: np.ndarray | None
+    _indices: np.ndarray
 
     def __init__(self, vertices: Any, faces: Any) -> None:
         offsets, indices = faces_to_arrays(faces)

@@ -1,0 +1,166 @@
+"""
+shapequery's private C++ core; use the shapequery package instead.
+"""
+from __future__ import annotations
+import numpy
+import numpy.typing
+import typing
+__all__: list[str] = ['BoundaryRule', 'NormalWeighting', 'VertexArea', 'angle_deficits', 'check_mesh', 'face_areas', 'face_normals', 'gaussian_curvature', 'topology', 'vertex_areas', 'vertex_normals']
+class NormalWeighting:
+    """
+    Members:
+    
+      uniform
+    
+      area
+    
+      area_per_vertex
+    
+      angle
+    """
+    __members__: typing.ClassVar[dict[str, NormalWeighting]]
+    angle: typing.ClassVar[NormalWeighting]
+    area: typing.ClassVar[NormalWeighting]
+    area_per_vertex: typing.ClassVar[NormalWeighting]
+    uniform: typing.ClassVar[NormalWeighting]
+    @typing.overload
+    def __eq__(self, other: NormalWeighting) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: NormalWeighting) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class BoundaryRule:
+    """
+    Members:
+    
+      gauss_bonnet
+    
+      ignore
+    """
+    __members__: typing.ClassVar[dict[str, BoundaryRule]]
+    gauss_bonnet: typing.ClassVar[BoundaryRule]
+    ignore: typing.ClassVar[BoundaryRule]
+    @typing.overload
+    def __eq__(self, other: BoundaryRule) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: BoundaryRule) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class VertexArea:
+    """
+    Members:
+    
+      barycentric
+    
+      voronoi
+    """
+    __members__: typing.ClassVar[dict[str, VertexArea]]
+    barycentric: typing.ClassVar[VertexArea]
+    voronoi: typing.ClassVar[VertexArea]
+    @typing.overload
+    def __eq__(self, other: VertexArea) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: VertexArea) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+def angle_deficits(vertices: numpy.typing.NDArray[numpy.float64], offsets: numpy.typing.NDArray[numpy.int64] | None, indices: numpy.typing.NDArray[numpy.int64], boundary: BoundaryRule) -> numpy.typing.NDArray[numpy.float64]:
+    ...
+def check_mesh(vertices: numpy.typing.NDArray[numpy.float64], offsets: numpy.typing.NDArray[numpy.int64] | None, indices: numpy.typing.NDArray[numpy.int64]) -> None:
+    ...
+def face_areas(vertices: numpy.typing.NDArray[numpy.float64], offsets: numpy.typing.NDArray[numpy.int64] | None, indices: numpy.typing.NDArray[numpy.int64]) -> numpy.typing.NDArray[numpy.float64]:
+    ...
+def face_normals(vertices: numpy.typing.NDArray[numpy.float64], offsets: numpy.typing.NDArray[numpy.int64] | None, indices: numpy.typing.NDArray[numpy.int64]) -> numpy.typing.NDArray[numpy.float64]:
+    ...
+def gaussian_curvature(vertices: numpy.typing.NDArray[numpy.float64], offsets: numpy.typing.NDArray[numpy.int64] | None, indices: numpy.typing.NDArray[numpy.int64], area: VertexArea, boundary: BoundaryRule) -> numpy.typing.NDArray[numpy.float64]:
+    ...
+def topology(vertices: numpy.typing.NDArray[numpy.float64], offsets: numpy.typing.NDArray[numpy.int64] | None, indices: numpy.typing.NDArray[numpy.int64]) -> dict:
+    ...
+def vertex_areas(vertices: numpy.typing.NDArray[numpy.float64], offsets: numpy.typing.NDArray[numpy.int64] | None, indices: numpy.typing.NDArray[numpy.int64], area: VertexArea) -> numpy.typing.NDArray[numpy.float64]:
+    ...
+def vertex_normals(vertices: numpy.typing.NDArray[numpy.float64], offsets: numpy.typing.NDArray[numpy.int64] | None, indices: numpy.typing.NDArray[numpy.int64], weighting: NormalWeighting) -> numpy.typing.NDArray[numpy.float64]:
+    ...
+__version__: str = '0.1.0'
