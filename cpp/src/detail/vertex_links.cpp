@@ -120,48 +120,71 @@ VertexLinks links_of(const MeshView& mesh, const VertexLinksOptions& options) {
       const S* link = grouped.slots.get() + offset;
       const index_t count = grouped.first[v + 1] - offset;
       if (count == 0) continue;
-      keys.resize(static_cast<std::size_t>(2 * count));
-      for (index_t i = 0; i < count; ++i) {
-        keys[2 * i] = 2 * static_cast<std::uint64_t>(link[i].prev);          // prev -> v
-        keys[2 * i + 1] = 2 * static_cast<std::uint64_t>(link[i].next) + 1;  // v -> next
-      }
-      if (keys.size() > 32) std::sort(keys.begin(), keys.end());
-      else insertion_sort(keys.data(), keys.data() + keys.size());
-
+      // The usual vertex, inside a manifold, consistently wound: its next and
+      // previous neighbours are the same set, each once. Two small sorts tell.
+      bool interior = false;
       index_t degree = 0;
-      unique.clear();
-      for (std::size_t i = 0; i < keys.size();) {
-        const auto u = static_cast<index_t>(keys[i] >> 1);
-        std::size_t j = i;
-        index_t out = 0, in = 0;
-        for (; j < keys.size() && static_cast<index_t>(keys[j] >> 1) == u; ++j)
-          (keys[j] & 1 ? out : in) += 1;
-        unique.push_back(u);
-        if (u == v) {
-          // An edge (v, v): each of its half-edges shows up at both ends.
-          degree += 2;
-          ++part.edges;
-          const index_t faces = (out + in) / 2;
-          if (faces == 1) ++part.boundary_edges;
-          if (faces > 2) ++part.non_manifold_edges;
-        } else {
-          degree += 1;
-          if (out > 1 || in > 1) part.is_oriented = false;
-          if (u > v) {  // each edge is counted at its lower end
+      if (count <= 16) {
+        T next[16], prev[16];
+        for (index_t i = 0; i < count; ++i) {
+          next[i] = link[i].next;
+          prev[i] = link[i].prev;
+        }
+        insertion_sort(next, next + count);
+        insertion_sort(prev, prev + count);
+        interior = true;
+        for (index_t i = 0; i < count && interior; ++i)
+          interior = next[i] == prev[i] && static_cast<index_t>(next[i]) != v &&
+                     (i == 0 || next[i] != next[i - 1]);
+        if (interior) {
+          degree = count;  // every edge at v has two faces, one each way
+          unique.assign(next, next + count);
+          for (index_t i = 0; i < count; ++i) part.edges += static_cast<index_t>(next[i]) > v;
+        }
+      }
+      if (!interior) {
+        keys.resize(static_cast<std::size_t>(2 * count));
+        for (index_t i = 0; i < count; ++i) {
+          keys[2 * i] = 2 * static_cast<std::uint64_t>(link[i].prev);          // prev -> v
+          keys[2 * i + 1] = 2 * static_cast<std::uint64_t>(link[i].next) + 1;  // v -> next
+        }
+        if (keys.size() > 32) std::sort(keys.begin(), keys.end());
+        else insertion_sort(keys.data(), keys.data() + keys.size());
+
+        unique.clear();
+        for (std::size_t i = 0; i < keys.size();) {
+          const auto u = static_cast<index_t>(keys[i] >> 1);
+          std::size_t j = i;
+          index_t out = 0, in = 0;
+          for (; j < keys.size() && static_cast<index_t>(keys[j] >> 1) == u; ++j)
+            (keys[j] & 1 ? out : in) += 1;
+          unique.push_back(u);
+          if (u == v) {
+            // An edge (v, v): each of its half-edges shows up at both ends.
+            degree += 2;
             ++part.edges;
-            const index_t faces = out + in;
-            if (faces == 1) {
-              ++part.boundary_edges;
-              if (options.fans) {
-                part.boundary.push_back(v);
-                part.boundary.push_back(u);
+            const index_t faces = (out + in) / 2;
+            if (faces == 1) ++part.boundary_edges;
+            if (faces > 2) ++part.non_manifold_edges;
+          } else {
+            degree += 1;
+            if (out > 1 || in > 1) part.is_oriented = false;
+            if (u > v) {  // each edge is counted at its lower end
+              ++part.edges;
+              const index_t faces = out + in;
+              if (faces == 1) {
+                ++part.boundary_edges;
+                if (options.fans) {
+                  part.boundary.push_back(v);
+                  part.boundary.push_back(u);
+                }
+              } else if (faces > 2) {
+                ++part.non_manifold_edges;
               }
-            } else if (faces > 2) {
-              ++part.non_manifold_edges;
             }
           }
+          i = j;
         }
-        i = j;
       }
       links.degree[v] = degree;
 
