@@ -47,20 +47,18 @@ void accumulate(const MeshView& mesh, index_t begin, index_t end, double* acc) {
 template <NormalWeighting W>
 Matrix<double, 3> weighted_normals(const MeshView& mesh) {
   Matrix<double, 3> normals(mesh.n_vertices);
-  detail::parallel_scatter(mesh.n_faces, normals.data,
-                           [&](index_t begin, index_t end, double* acc) {
-                             accumulate<W>(mesh, begin, end, acc);
-                           });
-  detail::parallel_for(normals.rows, detail::worker_count(normals.rows),
-                       [&](int, index_t begin, index_t end) {
-                         for (index_t v = begin; v < end; ++v) {
-                           double* out = normals.row(v);
-                           const Vec3 n = detail::normalized_or_zero({out[0], out[1], out[2]});
-                           out[0] = n.x;
-                           out[1] = n.y;
-                           out[2] = n.z;
-                         }
-                       });
+  detail::parallel_scatter(
+      mesh.n_faces, normals.data, 3,
+      [&](index_t begin, index_t end, double* acc) { accumulate<W>(mesh, begin, end, acc); },
+      [&](index_t begin, index_t end) {
+        for (index_t v = begin; v < end; ++v) {
+          double* out = normals.row(v);
+          const Vec3 n = detail::normalized_or_zero({out[0], out[1], out[2]});
+          out[0] = n.x;
+          out[1] = n.y;
+          out[2] = n.z;
+        }
+      });
   return normals;
 }
 

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <exception>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "shapequery/types.hpp"
@@ -59,11 +60,17 @@ void parallel_for(index_t n, int workers, Fn&& fn) {
 /// [begin, end) into `accumulator` (result-sized, zeroed); worker 0 adds into
 /// `result` itself, the others into buffers of their own that are summed into
 /// `result` afterwards. The summation order depends only on the worker count.
-template <class T, class Fn>
-void parallel_scatter(index_t n_items, std::vector<T>& result, Fn&& fn) {
+/// Then finish(row_begin, row_end) runs on rows of `width` values of the
+/// result, right after their sum, while they are in cache (e.g. normalising).
+template <class T, class Fn, class Finish>
+void parallel_scatter(index_t n_items, std::vector<T>& result, int width, Fn&& fn,
+                      Finish&& finish) {
+  const auto rows = static_cast<index_t>(result.size()) / width;
   const int workers = worker_count(n_items);
   if (workers <= 1) {
     fn(index_t{0}, n_items, result.data());
+    parallel_for(rows, worker_count(rows),
+                 [&](int, index_t begin, index_t end) { finish(begin, end); });
     return;
   }
   std::vector<std::vector<T>> buffers(static_cast<std::size_t>(workers - 1));
@@ -75,11 +82,16 @@ void parallel_scatter(index_t n_items, std::vector<T>& result, Fn&& fn) {
       fn(begin, end, buffers[w - 1].data());
     }
   });
-  const auto size = static_cast<index_t>(result.size());
-  parallel_for(size, worker_count(size), [&](int, index_t begin, index_t end) {
+  parallel_for(rows, worker_count(rows), [&](int, index_t begin, index_t end) {
     for (const auto& buffer : buffers)
-      for (index_t i = begin; i < end; ++i) result[i] += buffer[i];
+      for (index_t i = begin * width; i < end * width; ++i) result[i] += buffer[i];
+    finish(begin, end);
   });
+}
+
+template <class T, class Fn>
+void parallel_scatter(index_t n_items, std::vector<T>& result, Fn&& fn) {
+  parallel_scatter(n_items, result, 1, std::forward<Fn>(fn), [](index_t, index_t) {});
 }
 
 /// Hints the cache to fetch the rows (`width` doubles each) of `rows` that the

@@ -103,6 +103,8 @@ VertexLinks links_of(const MeshView& mesh, const VertexLinksOptions& options) {
 
   VertexLinks links;
   links.degree.assign(static_cast<std::size_t>(n), 0);
+  links.corners.resize(static_cast<std::size_t>(n));
+  for (index_t v = 0; v < n; ++v) links.corners[v] = grouped.first[v + 1] - grouped.first[v];
 
   if (options.fans) links.fans.assign(static_cast<std::size_t>(n), 0);
   const int workers = worker_count(n, index_t{1} << 15);

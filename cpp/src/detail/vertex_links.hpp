@@ -15,6 +15,8 @@ namespace shapequery::detail {
 struct VertexLinks {
   /// Distinct edges at every vertex (an edge (a, a) counts twice at a).
   std::vector<index_t> degree;
+  /// Corners (face incidences) of every vertex.
+  std::vector<index_t> corners;
   /// Fans at every vertex: groups of its corners linked through shared edges
   /// at the vertex (0 for a vertex in no face). Only when asked for.
   std::vector<std::int32_t> fans;
