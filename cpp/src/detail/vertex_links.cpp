@@ -18,9 +18,8 @@ namespace {
 // per-vertex pass then reads its corners contiguously instead of chasing
 // faces all over the index array. Vertex ids are stored as T: 32 bits when
 // they fit, which halves the traffic of the two passes that dominate.
-// A corner as its vertex sees it.
 template <class T>
-struct Slot {
+struct Slot {  // a corner as its vertex sees it
   T prev, next;
 };
 
