@@ -43,4 +43,14 @@ grep -q "chi = 2, genus = 0, closed = yes" <<<"$output"
 grep -q "sum of deficits / pi = 4.000000000000" <<<"$output"
 grep -q "bad input: faces\[1\] refers to vertex 42" <<<"$output"
 
+echo "== minimal install (no optional dependencies)"
+rm -rf "$build/minimal"
+python -m venv "$build/minimal"
+"$build/minimal/bin/python" -m pip install -q .
+"$build/minimal/bin/python" examples/quickstart.py | tee "$build/minimal.txt"
+grep -q "chi = 0, genus = 1" "$build/minimal.txt"
+if "$build/minimal/bin/python" -c "import trimesh" 2>/dev/null; then
+  echo "trimesh should not be installed in the minimal environment"; exit 1
+fi
+
 echo "== all tests passed"

@@ -1,0 +1,26 @@
+"""The Examples blocks of the public docstrings run and print what they claim."""
+
+from __future__ import annotations
+
+import doctest
+import importlib
+
+import pytest
+
+MODULES = [
+    "shapequery._mesh",
+    "shapequery.normals",
+    "shapequery.curvature",
+    "shapequery.topology",
+    "shapequery.primitives",
+    "shapequery.io",
+]
+
+
+@pytest.mark.parametrize("name", MODULES)
+def test_docstring_examples(name: str) -> None:
+    module = importlib.import_module(name)
+    result = doctest.testmod(module, optionflags=doctest.NORMALIZE_WHITESPACE)
+    assert result.failed == 0
+    if name in ("shapequery.normals", "shapequery.curvature", "shapequery.topology"):
+        assert result.attempted > 0, f"{name} has no examples"
