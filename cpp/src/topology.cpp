@@ -4,6 +4,7 @@
 
 #include "detail/disjoint_sets.hpp"
 #include "detail/geometry.hpp"
+#include "detail/parallel.hpp"
 #include "detail/vertex_links.hpp"
 #include "detail/checks.hpp"
 
@@ -16,21 +17,21 @@ Topology topology(const MeshView& mesh) {
   const index_t m = mesh.n_faces;
   t.faces = m;
 
-  // Vertex-connected components: unite the vertices of every face.
-  detail::DisjointSets vertex_sets(n);
-  std::vector<char> referenced(static_cast<std::size_t>(n), 0);
-  detail::visit_faces(mesh, [&](index_t, index_t, const index_t* face, auto size) {
-    const index_t k = size;
-    referenced[face[0]] = 1;
-    for (index_t i = 1; i < k; ++i) {
-      referenced[face[i]] = 1;
-      vertex_sets.unite(face[0], face[i]);
-    }
+  const detail::VertexLinks links = detail::vertex_links(mesh, {/*fans=*/true});
+  const auto referenced = [&](index_t v) { return links.corners[v] > 0; };
+
+  // Vertex-connected components: unite the vertices of every face, on all cores.
+  detail::ConcurrentDisjointSets vertex_sets(n);
+  detail::parallel_for(m, detail::worker_count(m), [&](int, index_t begin, index_t end) {
+    detail::visit_faces(mesh, begin, end, [&](index_t, index_t, const index_t* face, auto size) {
+      const index_t k = size;
+      for (index_t i = 1; i < k; ++i) vertex_sets.unite(face[0], face[i]);
+    });
   });
   // Dense component labels in order of first vertex.
   std::vector<index_t> label(static_cast<std::size_t>(n), -1);
   for (index_t v = 0; v < n; ++v) {
-    if (!referenced[v]) {
+    if (!referenced(v)) {
       ++t.unreferenced_vertices;
       continue;
     }
@@ -42,7 +43,6 @@ Topology topology(const MeshView& mesh) {
   t.face_components.resize(static_cast<std::size_t>(m));
   for (index_t f = 0; f < m; ++f) t.face_components[f] = label[mesh.indices[mesh.face_begin(f)]];
 
-  const detail::VertexLinks links = detail::vertex_links(mesh, {/*fans=*/true});
   t.edges = links.edges;
   t.boundary_edges = links.boundary_edges;
   t.non_manifold_edges = links.non_manifold_edges;
@@ -60,7 +60,7 @@ Topology topology(const MeshView& mesh) {
   // Per component: chi_c = V_c - E_c + F_c (E_c = half the degrees) and its loops.
   std::vector<index_t> twice_chi(t.components, 0), loops(t.components, 0);
   for (index_t v = 0; v < n; ++v) {
-    if (!referenced[v]) continue;
+    if (!referenced(v)) continue;
     twice_chi[label[v]] += 2 - links.degree[v];
     if (on_boundary[v] && boundary_sets.is_root(v)) {
       ++t.boundary_loops;

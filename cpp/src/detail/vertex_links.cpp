@@ -5,7 +5,6 @@
 #include <limits>
 #include <memory>
 
-#include "detail/disjoint_sets.hpp"
 #include "detail/geometry.hpp"
 #include "detail/parallel.hpp"
 
@@ -114,7 +113,7 @@ VertexLinks links_of(const MeshView& mesh, const VertexLinksOptions& options) {
     // One key per end of a link edge: 2 * neighbour + 1 if the face runs from
     // the centre to the neighbour. Sorted, the ends of one edge are adjacent.
     std::vector<std::uint64_t> keys;
-    std::vector<index_t> unique;
+    std::vector<index_t> unique, parent;
     std::vector<std::pair<index_t, index_t>> by_neighbour;  // (neighbour, face): face pairs only
     for (index_t v = begin; v < end; ++v) {
       const index_t offset = grouped.first[v];
@@ -217,15 +216,26 @@ VertexLinks links_of(const MeshView& mesh, const VertexLinksOptions& options) {
         links.fans[v] = 1;
         continue;
       }
-      DisjointSets sets(static_cast<index_t>(unique.size()));
+      // A small union-find over the neighbours, in a buffer the worker reuses.
+      parent.resize(unique.size());
+      for (std::size_t i = 0; i < unique.size(); ++i) parent[i] = static_cast<index_t>(i);
+      const auto root = [&](index_t x) {
+        while (parent[x] != x) x = parent[x] = parent[parent[x]];
+        return x;
+      };
       const auto local = [&](T u) {
         return static_cast<index_t>(
             std::lower_bound(unique.begin(), unique.end(), static_cast<index_t>(u)) -
             unique.begin());
       };
-      for (index_t i = 0; i < count; ++i) sets.unite(local(link[i].prev), local(link[i].next));
-      std::int32_t fans = 0;
-      for (index_t i = 0; i < static_cast<index_t>(unique.size()); ++i) fans += sets.is_root(i);
+      std::int32_t fans = static_cast<std::int32_t>(unique.size());
+      for (index_t i = 0; i < count; ++i) {
+        const index_t a = root(local(link[i].prev)), b = root(local(link[i].next));
+        if (a != b) {
+          parent[a < b ? b : a] = a < b ? a : b;
+          --fans;
+        }
+      }
       links.fans[v] = fans;
     }
   });
