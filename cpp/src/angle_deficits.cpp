@@ -13,16 +13,32 @@ namespace shapequery {
 namespace detail {
 
 std::vector<double> angle_deficits_of_valid_mesh(const MeshView& mesh, BoundaryRule boundary) {
-  const auto n = static_cast<std::size_t>(mesh.n_vertices);
+  const index_t n = mesh.n_vertices;
+  const bool gauss_bonnet = boundary == BoundaryRule::gauss_bonnet;
   // Each edge end at v takes pi/2 * (2 - faces of the edge); summed over the
   // edges at v that is pi * (distinct edges - corners), so for the Gauss-Bonnet
-  // rule the vertex links' edge counts suffice. (Summing the angles in the
-  // links' own face sweep was tried: its scattered 16-byte slots were slower.)
+  // rule the vertex links' edge counts suffice. On triangle meshes the links'
+  // per-vertex pass sums the angles as well, and no face sweep is needed.
   VertexLinks links;
-  if (boundary == BoundaryRule::gauss_bonnet) links = vertex_links(mesh);
-  // Per vertex the angle sum and, unless the links give it, the corner count.
-  const int width = boundary == BoundaryRule::gauss_bonnet ? 1 : 2;
-  std::vector<double> deficit(width * n, 0.0);
+  if (gauss_bonnet) links = vertex_links(mesh, {false, false, /*triangle_angles=*/true});
+  const auto deficit_of = [&](index_t v, double angle_sum, bool in_a_face) {
+    if (!in_a_face) return 0.0;
+    const double boundary_term =
+        gauss_bonnet ? pi * static_cast<double>(links.degree[v] - links.corners[v]) : 0.0;
+    return 2 * pi - angle_sum - boundary_term;
+  };
+  if (gauss_bonnet && mesh.is_triangle_mesh()) {
+    std::vector<double> deficit(static_cast<std::size_t>(n));
+    parallel_for(n, worker_count(n), [&](int, index_t begin, index_t end) {
+      for (index_t v = begin; v < end; ++v)
+        deficit[v] = deficit_of(v, links.angle_sums[v], links.corners[v] > 0);
+    });
+    return deficit;
+  }
+  // Scatter the angles over the faces: per vertex the angle sum and, unless
+  // the links give it, the corner count.
+  const int width = gauss_bonnet ? 1 : 2;
+  std::vector<double> deficit(static_cast<std::size_t>(width * n), 0.0);
   parallel_scatter(
       mesh.n_faces, deficit, width,
       [&](index_t begin, index_t end, double* acc) {
@@ -41,18 +57,12 @@ std::vector<double> angle_deficits_of_valid_mesh(const MeshView& mesh, BoundaryR
       [&](index_t begin, index_t end) {
         for (index_t v = begin; v < end; ++v) {
           double* d = deficit.data() + width * v;
-          if (width == 1) {  // 2 pi - angles - pi * (edges - corners); 0 in no face
-            const index_t corners = links.corners[v];
-            d[0] = corners ? 2 * pi - d[0] - pi * static_cast<double>(links.degree[v] - corners)
-                           : 0.0;
-          } else {
-            d[0] = d[1] > 0 ? 2 * pi - d[0] : 0.0;
-          }
+          d[0] = deficit_of(v, d[0], width == 1 ? links.corners[v] > 0 : d[1] > 0);
         }
       });
   if (width == 2) {  // compact the (deficit, count) rows in place
-    for (std::size_t v = 0; v < n; ++v) deficit[v] = deficit[2 * v];
-    deficit.resize(n);
+    for (index_t v = 0; v < n; ++v) deficit[v] = deficit[2 * v];
+    deficit.resize(static_cast<std::size_t>(n));
   }
   return deficit;
 }

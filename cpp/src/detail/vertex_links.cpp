@@ -5,6 +5,7 @@
 #include <limits>
 #include <memory>
 
+#include "detail/atan2_batch.hpp"
 #include "detail/geometry.hpp"
 #include "detail/parallel.hpp"
 
@@ -101,6 +102,8 @@ VertexLinks links_of(const MeshView& mesh, const VertexLinksOptions& options) {
 
   VertexLinks links;
   links.degree.assign(static_cast<std::size_t>(n), 0);
+  const bool angles = options.triangle_angles && mesh.is_triangle_mesh();
+  if (angles) links.angle_sums.assign(static_cast<std::size_t>(n), 0.0);
   links.corners.resize(static_cast<std::size_t>(n));
   for (index_t v = 0; v < n; ++v) links.corners[v] = grouped.first[v + 1] - grouped.first[v];
 
@@ -114,12 +117,49 @@ VertexLinks links_of(const MeshView& mesh, const VertexLinksOptions& options) {
     // the centre to the neighbour. Sorted, the ends of one edge are adjacent.
     std::vector<std::uint64_t> keys;
     std::vector<index_t> unique, parent;
+    // Corner angles wait here for one vectorised atan2 over many vertices.
+    constexpr int batch = 64;
+    double ys[batch], xs[batch], thetas[batch];
+    index_t owner[batch];
+    int pending = 0;
+    const auto flush = [&] {
+      atan2_batch(ys, xs, thetas, pending);
+      for (int i = 0; i < pending; ++i) links.angle_sums[owner[i]] += thetas[i];
+      pending = 0;
+    };
     std::vector<std::pair<index_t, index_t>> by_neighbour;  // (neighbour, face): face pairs only
     for (index_t v = begin; v < end; ++v) {
       const index_t offset = grouped.first[v];
       const S* link = grouped.slots.get() + offset;
       const index_t count = grouped.first[v + 1] - offset;
       if (count == 0) continue;
+      if (angles) {
+        // The angle at v between the edges to next and prev, as corner_angles
+        // has it; a zero-length edge makes the corner share what its triangle
+        // leaves: pi/2 (one coincident neighbour) or pi/3 (all three coincide).
+        const double* vx = mesh.vertices;
+        const Vec3 here = position(vx, v);
+        double shared = 0;
+        for (index_t i = 0; i < count; ++i) {
+          const index_t ahead = offset + i + 32;
+          if (ahead < grouped.first[n]) {
+            __builtin_prefetch(vx + 3 * static_cast<index_t>(grouped.slots[ahead].prev));
+            __builtin_prefetch(vx + 3 * static_cast<index_t>(grouped.slots[ahead].next));
+          }
+          const Vec3 a = position(vx, static_cast<index_t>(link[i].next)) - here;
+          const Vec3 b = position(vx, static_cast<index_t>(link[i].prev)) - here;
+          const double aa = dot(a, a), bb = dot(b, b);
+          if (aa == 0 || bb == 0) {
+            shared += (aa == 0 && bb == 0) ? pi / 3 : pi / 2;
+            continue;
+          }
+          ys[pending] = norm(cross(a, b));
+          xs[pending] = dot(a, b);
+          owner[pending] = v;
+          if (++pending == batch) flush();
+        }
+        links.angle_sums[v] += shared;
+      }
       // The usual vertex, inside a manifold, consistently wound: its next and
       // previous neighbours are the same set, each once. Two small sorts tell.
       bool interior = false;
@@ -238,6 +278,7 @@ VertexLinks links_of(const MeshView& mesh, const VertexLinksOptions& options) {
       }
       links.fans[v] = fans;
     }
+    if (pending) flush();
   });
 
   for (Partial& part : partial) {

@@ -17,6 +17,8 @@ struct VertexLinks {
   std::vector<index_t> degree;
   /// Corners (face incidences) of every vertex.
   std::vector<index_t> corners;
+  /// Sum of the interior angles at every vertex; only when asked for.
+  std::vector<double> angle_sums;
   /// Fans at every vertex: groups of its corners linked through shared edges
   /// at the vertex (0 for a vertex in no face). Only when asked for.
   std::vector<std::int32_t> fans;
@@ -34,6 +36,9 @@ struct VertexLinks {
 struct VertexLinksOptions {
   bool fans = false;        ///< count fans, list boundary edges
   bool face_pairs = false;  ///< list pairs of faces sharing an edge
+  /// Sum the corner angles of a triangle mesh in the per-vertex pass (from the
+  /// positions of each corner's neighbours; no scatter).
+  bool triangle_angles = false;
 };
 
 /// Analyses the links of all vertices of a valid mesh.
