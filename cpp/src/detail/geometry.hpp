@@ -149,8 +149,8 @@ void corner_angles(const double* vertices, const index_t* face, K size, const Ve
   }
 }
 
-/// The Newell vector of a face and its interior angles in one go (polygons
-/// and the degenerate triangles of visit_faces_with_angles).
+/// The Newell vector of a face and its interior angles in one go (the polygon
+/// path of visit_faces_with_angles).
 template <class K>
 Vec3 newell_and_angles(const double* vertices, const index_t* face, K size, double* angles) {
   const Vec3 n = newell_vector(vertices, face, size);
