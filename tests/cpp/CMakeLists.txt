@@ -7,6 +7,7 @@ add_executable(shapequery_tests
   test_vertex_normals.cpp
   test_angle_deficits.cpp
   test_gaussian_curvature.cpp
-  test_topology.cpp)
+  test_topology.cpp
+  test_parallel.cpp)
 target_link_libraries(shapequery_tests PRIVATE shapequery::shapequery Catch2::Catch2)
 catch_discover_tests(shapequery_tests)

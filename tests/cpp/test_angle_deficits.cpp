@@ -34,3 +34,24 @@ TEST_CASE("L-shaped hexagon: its reflex corner counts 3 pi / 2") {
   CHECK(d[0] == Approx(pi / 2));
   CHECK(std::accumulate(d.begin(), d.end(), 0.0) == Approx(2 * pi));  // a disc: chi = 1
 }
+
+TEST_CASE("open tetrahedron: pi at the apex, pi/3 on the boundary, 2 pi chi in all") {
+  auto soup = shapes::tetrahedron();
+  soup.indices.resize(9);  // drop the face (1, 3, 2): vertex 0 keeps all its faces
+  const auto d = angle_deficits(soup.view());
+  CHECK(d[0] == Approx(pi));
+  for (int v = 1; v < 4; ++v) CHECK(d[v] == Approx(pi / 3));
+  CHECK(std::accumulate(d.begin(), d.end(), 0.0) == Approx(2 * pi));  // chi = 4 - 6 + 3
+}
+
+TEST_CASE("a zero-length edge: its corners share what the triangle leaves") {
+  // Triangle (0, 1, 2) with vertices 0 and 1 at the same place, inside a closed
+  // tetrahedron-like fan; both deficit rules must agree on a closed mesh.
+  const std::vector<double> v = {0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 1, 0};
+  const std::vector<index_t> f = {0, 1, 2, 0, 2, 3, 1, 3, 2, 0, 3, 1};
+  const auto mesh = triangle_mesh_view(v.data(), 4, f.data(), 4);
+  const auto bonnet = angle_deficits(mesh);
+  const auto closed = angle_deficits(mesh, {BoundaryRule::ignore});
+  for (int i = 0; i < 4; ++i) CHECK(bonnet[i] == Approx(closed[i]).margin(1e-12));
+  CHECK(std::accumulate(bonnet.begin(), bonnet.end(), 0.0) == Approx(4 * pi));
+}
