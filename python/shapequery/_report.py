@@ -56,12 +56,13 @@ def report(mesh: Mesh, name: str, out: TextIO) -> None:
     w(f"  sum (gauss_bonnet) {deficits.sum():.12g}   error {deficits.sum() - target:.3g}\n")
     w(f"  sum (ignore)       {closed_rule.sum():.12g}   error {closed_rule.sum() - target:.3g}"
       "   (the closed-mesh rule of trimesh and libigl)\n")
-    if mesh.is_triangle_mesh:
-        k = run("gaussian_curvature", lambda: gaussian_curvature(mesh))
-        finite = k[np.isfinite(k)]
-        if finite.size:
-            w(f"  gaussian curvature min {finite.min():.4g}, median {np.median(finite):.4g}, "
-              f"max {finite.max():.4g}\n")
+    # Mixed Voronoi areas are defined on triangles; polygons use barycentric ones.
+    area = "voronoi" if mesh.is_triangle_mesh else "barycentric"
+    k = run(f"gaussian_curvature (area={area!r})", lambda: gaussian_curvature(mesh, area=area))
+    finite = k[np.isfinite(k)]
+    if finite.size:
+        w(f"  gaussian curvature ({area} areas) min {finite.min():.4g}, "
+          f"median {np.median(finite):.4g}, max {finite.max():.4g}\n")
     w("\n")
 
     run("face_normals", lambda: face_normals(mesh))
