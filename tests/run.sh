@@ -22,6 +22,9 @@ echo "== python package"
 python -m pip install -q --upgrade pip >/dev/null 2>&1 || true
 python -m pip install -q ".[test]"
 
+echo "== mypy"
+python -m mypy python/shapequery --ignore-missing-imports
+
 echo "== pytest"
 python -m pytest tests/python -q -p no:cacheprovider
 

@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import time
+from functools import partial
 from collections.abc import Callable
 from typing import Any, TextIO
 
 import numpy as np
 
 from ._mesh import Mesh
+from ._typing import VertexArea, Weighting
 from .curvature import angle_deficits, gaussian_curvature
 from .normals import face_areas, face_normals, vertex_normals
 from .topology import topology
@@ -57,7 +59,7 @@ def report(mesh: Mesh, name: str, out: TextIO) -> None:
     w(f"  sum (ignore)       {closed_rule.sum():.12g}   error {closed_rule.sum() - target:.3g}"
       "   (the closed-mesh rule of trimesh and libigl)\n")
     # Mixed Voronoi areas are defined on triangles; polygons use barycentric ones.
-    area = "voronoi" if mesh.is_triangle_mesh else "barycentric"
+    area: VertexArea = "voronoi" if mesh.is_triangle_mesh else "barycentric"
     k = run(f"gaussian_curvature (area={area!r})", lambda: gaussian_curvature(mesh, area=area))
     finite = k[np.isfinite(k)]
     if finite.size:
@@ -67,11 +69,11 @@ def report(mesh: Mesh, name: str, out: TextIO) -> None:
 
     run("face_normals", lambda: face_normals(mesh))
     areas = run("face_areas", lambda: face_areas(mesh))
-    normals = {
-        weighting: run(f"vertex_normals ({weighting})",
-                       lambda weighting=weighting: vertex_normals(mesh, weighting=weighting))
-        for weighting in ("angle", "uniform", "area", "area_per_vertex")
-    }
+    normals: dict[str, np.ndarray] = {}
+    weightings: tuple[Weighting, ...] = ("angle", "uniform", "area", "area_per_vertex")
+    for weighting in weightings:
+        normals[weighting] = run(f"vertex_normals ({weighting})",
+                                 partial(vertex_normals, mesh, weighting=weighting))
     w("Normals\n")
     w(f"  surface area       {areas.sum():.10g} ({int((areas == 0).sum())} zero-area faces)\n")
     reference = normals["angle"]

@@ -41,7 +41,7 @@ import os
 import re
 import struct
 import warnings
-from typing import Callable, Union
+from typing import Any, Callable, Union
 
 import numpy as np
 
@@ -214,7 +214,7 @@ def _fromstring(text: bytes, dtype: type) -> np.ndarray | None:
             return np.fromstring(text, dtype=dtype, sep=" ")
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
-            values = np.fromstring(text, dtype=dtype, sep=" ")
+            values: np.ndarray = np.fromstring(text, dtype=dtype, sep=" ")
         return None if caught else values
     except ValueError:
         return None
@@ -611,18 +611,17 @@ def _read_ply(path: str, data: bytes) -> _Arrays:
             if c not in [p[0] for p in vertex.props] or vertex.props[vertex.index(c)][2]:
                 raise _error(path, f"header line {vertex.line}", f"no vertex property {c!r}")
             if vertex.lists and vertex.index(c) > vertex.lists[0]:
-                where = f"header line {vertex.line}"
                 message = "vertex x, y, z after a list property are not supported"
-                raise _error(path, where, message, NotSupportedError)
+                raise _error(path, f"header line {vertex.line}", message, NotSupportedError)
     if face is not None:
         try:
             face.face_list()
         except ValueError as e:
             raise _error(path, f"header line {face.line}", str(e)) from None
         if face.lists.index(face.face_list()) > 0:
-            where = f"header line {face.line}"
             message = "a list property before the face's vertex list is not supported"
-            raise _error(path, where, message, NotSupportedError)
+            raise _error(path, f"header line {face.line}", message, NotSupportedError)
+    where: Callable[[int], str]
     if encoding == "ascii":
         out = _ply_ascii(path, data, start, elements, vertex, face)
         where = out.pop("where")
@@ -721,7 +720,7 @@ def _truncated(path: str, data: bytes, el: _Element, row: int) -> InvalidInputEr
 
 def _row_layout(path: str, data: bytes, pos: int, el: _Element, endian: str) -> np.dtype:
     """The structured dtype of the row at ``pos``: fields p<i> (values) and n<i> (lengths)."""
-    fields = []
+    fields: list[tuple[Any, ...]] = []
     for i, (_, value_type, count_type) in enumerate(el.props):
         if count_type is None:
             fields.append((f"p{i}", endian + value_type))
@@ -762,7 +761,8 @@ def _ply_ragged(
             pass
         ends = np.asarray(list_start, np.int64) + np.asarray(list_len, np.int64) * value_size + post
     else:
-        segments = []  # (None, bytes, -1) for a run of scalars, (format, bytes, i) for a list
+        # (None, bytes, -1) for a run of scalars, (format, bytes, i) for a list
+        segments: list[tuple[str | None, int, int]] = []
         for i, (_, _, count_type) in enumerate(el.props):
             if count_type is not None:
                 segments.append((endian + _STRUCT[count_type], int(count_type[1]), i))
@@ -770,7 +770,6 @@ def _ply_ragged(
                 segments[-1] = (None, segments[-1][1] + size[i], -1)
             else:
                 segments.append((None, size[i], -1))
-        unpack = struct.unpack_from
         try:
             for _ in range(el.count):
                 row_start.append(pos)
@@ -778,7 +777,7 @@ def _ply_ragged(
                     if fmt is None:
                         pos += nbytes
                         continue
-                    n = unpack(fmt, data, pos)[0]
+                    n = struct.unpack_from(fmt, data, pos)[0]
                     if i == target:
                         list_start.append(pos + nbytes)
                         list_len.append(n)
