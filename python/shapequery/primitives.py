@@ -10,6 +10,11 @@ from ._mesh import Mesh
 __all__ = ["icosphere", "torus"]
 
 
+def _check_count(value: object, name: str, least: int) -> None:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < least:
+        raise InvalidInputError(f"{name} must be an integer >= {least}, got {value!r}")
+
+
 def torus(
     major_radius: float = 1.0,
     minor_radius: float = 0.4,
@@ -36,13 +41,11 @@ def torus(
     Mesh
         major_segments * minor_segments vertices and quads, outward-oriented.
     """
+    _check_count(major_segments, "major_segments", 3)
+    _check_count(minor_segments, "minor_segments", 3)
     if not 0 < minor_radius < major_radius:
         raise InvalidInputError(
             f"torus needs 0 < minor_radius < major_radius, got {minor_radius}, {major_radius}"
-        )
-    if major_segments < 3 or minor_segments < 3:
-        raise InvalidInputError(
-            f"major_segments and minor_segments must be >= 3, got {major_segments}, {minor_segments}"
         )
     u = 2 * np.pi * np.arange(major_segments) / major_segments
     v = 2 * np.pi * np.arange(minor_segments) / minor_segments
@@ -74,10 +77,9 @@ def icosphere(subdivisions: int = 3, radius: float = 1.0) -> Mesh:
     Mesh
         Outward-oriented, closed, genus 0.
     """
-    if subdivisions < 0 or radius <= 0:
-        raise InvalidInputError(
-            f"icosphere needs subdivisions >= 0 and radius > 0, got {subdivisions}, {radius}"
-        )
+    _check_count(subdivisions, "subdivisions", 0)
+    if not (np.isfinite(radius) and radius > 0):
+        raise InvalidInputError(f"icosphere needs a finite radius > 0, got {radius}")
     t = (1 + 5**0.5) / 2
     vertices = np.array(
         [[-1, t, 0], [1, t, 0], [-1, -t, 0], [1, -t, 0], [0, -1, t], [0, 1, t],

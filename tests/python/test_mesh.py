@@ -6,30 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import shapequery as sq
-from conftest import as_csr, cube_quads, cube_triangles, tetrahedron
+from conftest import POLYGON_QUERIES, QUERIES, as_csr, cube_quads, cube_triangles, tetrahedron
 from shapequery import _validate
-
-# every query, as a function of the mesh only (options at their defaults and beyond)
-QUERIES = {
-    "face_normals": sq.face_normals,
-    "face_areas": sq.face_areas,
-    "vertex_normals[angle]": lambda m: sq.vertex_normals(m, weighting="angle"),
-    "vertex_normals[uniform]": lambda m: sq.vertex_normals(m, weighting="uniform"),
-    "vertex_normals[area]": lambda m: sq.vertex_normals(m, weighting="area"),
-    "vertex_normals[area_per_vertex]": lambda m: sq.vertex_normals(m, weighting="area_per_vertex"),
-    "angle_deficits[gauss_bonnet]": lambda m: sq.angle_deficits(m, boundary="gauss_bonnet"),
-    "angle_deficits[ignore]": lambda m: sq.angle_deficits(m, boundary="ignore"),
-    "vertex_areas[voronoi]": lambda m: sq.vertex_areas(m, area="voronoi"),
-    "vertex_areas[barycentric]": lambda m: sq.vertex_areas(m, area="barycentric"),
-    "gaussian_curvature": sq.gaussian_curvature,
-    "gaussian_curvature[barycentric,ignore]": lambda m: sq.gaussian_curvature(
-        m, area="barycentric", boundary="ignore"
-    ),
-    "topology.face_components": lambda m: sq.topology(m).face_components,
-}
-POLYGON_QUERIES = {
-    k: q for k, q in QUERIES.items() if "voronoi" not in k and k != "gaussian_curvature"
-}
 
 
 def _mixed_mesh():

@@ -11,6 +11,8 @@ import numpy as np
 import pytest
 import shapequery as sq
 from conftest import (
+    POLYGON_QUERIES,
+    QUERIES,
     load_data_mesh,
     reference_deficits,
     reference_topology,
@@ -18,21 +20,8 @@ from conftest import (
     subdivide,
 )
 
-QUERIES = {
-    "face_normals": sq.face_normals,
-    "face_areas": sq.face_areas,
-    "vertex_normals[angle]": lambda m: sq.vertex_normals(m, weighting="angle"),
-    "vertex_normals[uniform]": lambda m: sq.vertex_normals(m, weighting="uniform"),
-    "vertex_normals[area]": lambda m: sq.vertex_normals(m, weighting="area"),
-    "vertex_normals[area_per_vertex]": lambda m: sq.vertex_normals(m, weighting="area_per_vertex"),
-    "angle_deficits[gauss_bonnet]": lambda m: sq.angle_deficits(m),
-    "angle_deficits[ignore]": lambda m: sq.angle_deficits(m, boundary="ignore"),
-    "vertex_areas[barycentric]": lambda m: sq.vertex_areas(m, area="barycentric"),
-    "vertex_areas[voronoi]": lambda m: sq.vertex_areas(m, area="voronoi"),
-    "gaussian_curvature": lambda m: sq.gaussian_curvature(m),
-    "gaussian_curvature[barycentric]": lambda m: sq.gaussian_curvature(m, area="barycentric"),
-    "topology": sq.topology,
-}
+# the whole Topology record, not only its labels
+ALL_QUERIES = {**QUERIES, "topology": sq.topology}
 MESHES = ["libigl/fandisk.off", "common3d/spot_quadrangulated.obj", "libigl/truck.obj"]
 
 
@@ -49,9 +38,9 @@ def mesh(request):
     return load_data_mesh(request.param).mesh()
 
 
-@pytest.mark.parametrize("query", sorted(QUERIES))
+@pytest.mark.parametrize("query", sorted(ALL_QUERIES))
 def test_query_from_four_threads(mesh, query):
-    fn = QUERIES[query]
+    fn = ALL_QUERIES[query]
     if "voronoi" in query or query == "gaussian_curvature":
         if not mesh.is_triangle_mesh:
             with ThreadPoolExecutor(4) as pool:
@@ -70,13 +59,13 @@ def test_query_from_four_threads(mesh, query):
 def test_all_queries_interleaved(mesh):
     names = [
         n
-        for n in sorted(QUERIES)
+        for n in sorted(ALL_QUERIES)
         if mesh.is_triangle_mesh or not ("voronoi" in n or n == "gaussian_curvature")
     ]
-    serial = {n: QUERIES[n](mesh) for n in names}
+    serial = {n: ALL_QUERIES[n](mesh) for n in names}
     jobs = names * 3
     with ThreadPoolExecutor(max_workers=4) as pool:
-        results = list(pool.map(lambda n: (n, QUERIES[n](mesh)), jobs))
+        results = list(pool.map(lambda n: (n, ALL_QUERIES[n](mesh)), jobs))
     for name, result in results:
         _same(result, serial[name])
 
@@ -118,12 +107,12 @@ WORKERS = ["1", "2", "3", "8"]
 
 @pytest.mark.parametrize(
     ("kind", "query"),
-    [("more_triangles", q) for q in sorted(QUERIES)]
-    + [("quads", q) for q in sorted(QUERIES) if "voronoi" not in q and q != "gaussian_curvature"],
+    [("more_triangles", q) for q in sorted(ALL_QUERIES)]
+    + [("quads", q) for q in sorted({*POLYGON_QUERIES, "topology"})],
 )
 def test_worker_count_does_not_change_results(big_meshes, kind, query, monkeypatch):
     mesh = big_meshes[kind]
-    fn = QUERIES[query]
+    fn = ALL_QUERIES[query]
     results = {}
     for workers in WORKERS:
         monkeypatch.setenv("SHAPEQUERY_NUM_THREADS", workers)

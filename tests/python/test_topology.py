@@ -351,3 +351,22 @@ def test_relabelling_changes_nothing(seed, shape):
     np.testing.assert_array_equal(
         _partition(t1.face_components), _partition(t0.face_components[fp])
     )
+
+
+@pytest.mark.parametrize(
+    ("call", "message"),
+    [
+        (lambda: sq.primitives.torus(1.0, 1.5), r"0 < minor_radius < major_radius"),
+        (lambda: sq.primitives.torus(1.0, 0.0), r"0 < minor_radius < major_radius"),
+        (lambda: sq.primitives.torus(float("nan"), 0.4), r"0 < minor_radius < major_radius"),
+        (lambda: sq.primitives.torus(major_segments=2), r"major_segments must be an integer >= 3"),
+        (lambda: sq.primitives.torus(minor_segments=4.5), r"minor_segments must be an integer"),
+        (lambda: sq.primitives.icosphere(-1), r"subdivisions must be an integer >= 0, got -1"),
+        (lambda: sq.primitives.icosphere(True), r"subdivisions must be an integer"),
+        (lambda: sq.primitives.icosphere(2, radius=0.0), r"finite radius > 0, got 0.0"),
+        (lambda: sq.primitives.icosphere(2, radius=float("inf")), r"finite radius > 0, got inf"),
+    ],
+)
+def test_primitives_refuse_bad_parameters(call, message):
+    with pytest.raises(sq.InvalidInputError, match=message):
+        call()
