@@ -1,0 +1,47 @@
+// Poles of a surface sample (Amenta & Bern; Amenta & Kolluri, section 3): for
+// every sample, the two Voronoi vertices of its cell farthest from it on either
+// side of the surface, and their polar balls.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "shapequery/export.hpp"
+#include "shapequery/points.hpp"
+#include "shapequery/types.hpp"
+
+namespace shapequery {
+
+/// The poles of n samples. A Voronoi vertex can be a pole of several samples:
+/// each is stored once (one per Delaunay cell), and samples index into them.
+struct Poles {
+  index_t n_samples = 0;
+  /// m x 3 pole centres (Voronoi vertices = Delaunay circumcentres).
+  std::vector<double> centers;
+  /// m polar radii: distance from the centre to the samples of its cell.
+  std::vector<double> radii;
+  /// n x 2: the first and second pole of each sample, indices into `centers`.
+  std::vector<index_t> sample_poles;
+  /// m flags: 1 when the pole's Delaunay cell has a vertex of the enclosing
+  /// box, i.e. it stands in for a pole at infinity of a convex-hull sample.
+  std::vector<std::uint8_t> from_box;
+
+  index_t n_poles() const { return static_cast<index_t>(radii.size()); }
+};
+
+/// Non-owning view of poles (what the queries built on them read).
+struct PolesView {
+  const double* centers = nullptr;        ///< m x 3
+  const double* radii = nullptr;          ///< m
+  const index_t* sample_poles = nullptr;  ///< n x 2
+  const std::uint8_t* from_box = nullptr; ///< m, may be null (no box poles)
+  index_t n_samples = 0;
+  index_t n_poles = 0;
+};
+
+inline PolesView view(const Poles& p) {
+  return PolesView{p.centers.data(), p.radii.data(), p.sample_poles.data(),
+                   p.from_box.data(), p.n_samples, p.n_poles()};
+}
+
+}  // namespace shapequery

@@ -1,0 +1,80 @@
+"""Records shared by the medial-axis queries: a set of balls, a simplicial complex."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._mesh import Mesh
+
+__all__ = ["Balls", "SimplicialComplex"]
+
+
+@dataclass(frozen=True)
+class Balls:
+    """Balls in 3-D: the polar balls of a sample, a union of balls.
+
+    Attributes
+    ----------
+    centers : (k, 3) float64
+    radii : (k,) float64
+
+    Examples
+    --------
+    >>> import numpy as np, shapequery as sq
+    >>> b = sq.Balls(np.zeros((2, 3)), np.array([1.0, 2.0]))
+    >>> len(b)
+    2
+    """
+
+    centers: np.ndarray
+    radii: np.ndarray
+
+    def __len__(self) -> int:
+        return int(self.radii.shape[0])
+
+
+@dataclass(frozen=True)
+class SimplicialComplex:
+    """A simplicial complex in 3-D over a vertex array.
+
+    Every face of a listed simplex is listed too. The dual shape of a union of
+    balls and the power shape of the poles are of this form.
+
+    Attributes
+    ----------
+    points : (p, 3) float64
+        The coordinates the indices refer to (for instance the centres of the
+        balls); not every point need be a vertex.
+    vertices : (v,) int64
+        The 0-simplices, indices into ``points``.
+    edges : (e, 2) int64
+    triangles : (f, 3) int64
+    tetrahedra : (t, 4) int64
+
+    Examples
+    --------
+    >>> import numpy as np, shapequery as sq
+    >>> k = sq.SimplicialComplex(np.eye(3), np.arange(3), np.array([[0, 1], [1, 2], [0, 2]]),
+    ...                          np.zeros((0, 3), np.int64), np.zeros((0, 4), np.int64))
+    >>> k.euler_characteristic   # a circle
+    0
+    """
+
+    points: np.ndarray
+    vertices: np.ndarray
+    edges: np.ndarray
+    triangles: np.ndarray
+    tetrahedra: np.ndarray
+
+    @property
+    def euler_characteristic(self) -> int:
+        """V - E + F - T: equal for homotopy-equivalent spaces (a solid torus: 0)."""
+        return int(len(self.vertices) - len(self.edges) + len(self.triangles)
+                   - len(self.tetrahedra))
+
+    def surface(self) -> Mesh:
+        """The triangles as a :class:`Mesh` over the vertices they use (for viewers)."""
+        used, inverse = np.unique(self.triangles, return_inverse=True)
+        return Mesh(self.points[used], inverse.reshape(-1, 3).astype(np.int64))
