@@ -17,6 +17,7 @@ from ._errors import (
     ShapeQueryError,
 )
 from ._mesh import Mesh, as_mesh
+from ._shapes import Balls, SimplicialComplex
 from .bounds import (
     AxisAlignedBox,
     Ball,
@@ -51,6 +52,7 @@ __version__: str = _core.__version__
 __all__ = [
     "AxisAlignedBox",
     "Ball",
+    "Balls",
     "Centroid",
     "Circle",
     "ClippedCells",
@@ -66,6 +68,7 @@ __all__ = [
     "OrientedBox",
     "PowerDiagram",
     "ShapeQueryError",
+    "SimplicialComplex",
     "Topology",
     "Triangulation",
     "aabb",

@@ -18,6 +18,7 @@ MODULES = [
     "shapequery.hull",
     "shapequery.bounds",
     "shapequery.diagrams",
+    "shapequery._shapes",
 ]
 
 
