@@ -42,9 +42,11 @@ from .diagrams import (
     voronoi,
 )
 from .hull import ConvexHull, convex_hull, in_convex_hull
-from .io import load
+from .io import load, save, save_balls, save_complex
 from .mass import Centroid, MassProperties, centroid, contains, mass_properties, winding_number
 from .normals import face_areas, face_normals, vertex_normals
+from .pipeline import MedialAxis, medial_axis
+from .sampling import SurfaceSamples, sample_surface
 from .topology import Topology, topology
 
 __version__: str = _core.__version__
@@ -62,12 +64,14 @@ __all__ = [
     "DegenerateInputError",
     "InvalidInputError",
     "MassProperties",
+    "MedialAxis",
     "Mesh",
     "NotClosedError",
     "NotSupportedError",
     "OrientedBox",
     "PowerDiagram",
     "ShapeQueryError",
+    "SurfaceSamples",
     "SimplicialComplex",
     "Topology",
     "Triangulation",
@@ -86,12 +90,17 @@ __all__ = [
     "in_convex_hull",
     "load",
     "mass_properties",
+    "medial_axis",
     "minimal_enclosing_ball",
     "minimal_enclosing_circle",
     "oriented_bounding_box",
     "power_diagram",
     "primitives",
     "regular_triangulation",
+    "sample_surface",
+    "save",
+    "save_balls",
+    "save_complex",
     "topology",
     "vertex_areas",
     "vertex_normals",

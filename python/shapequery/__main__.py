@@ -1,10 +1,12 @@
-"""Command line: ``shapequery report [MESH]``, ``shapequery --cmake-dir``."""
+"""Command line: ``shapequery report [MESH]``, ``shapequery medial-axis INPUT -o OUTDIR``,
+``shapequery --cmake-dir``."""
 
 from __future__ import annotations
 
 import argparse
 import sys
 from pathlib import Path
+from typing import Any
 
 _PACKAGE = Path(__file__).resolve().parent
 
@@ -27,6 +29,7 @@ def main(argv: list[str] | None = None) -> int:
     report_parser = commands.add_parser("report", help="report on a mesh file (or the demo shape)")
     report_parser.add_argument("mesh", nargs="?", help="PLY, OBJ, OFF or STL file; "
                                "omitted: the bundled demo torus")
+    _add_medial_axis_parser(commands)
     args = parser.parse_args(argv)
 
     if args.version or args.cmake_dir or args.prefix or args.include_dir:
@@ -51,8 +54,100 @@ def main(argv: list[str] | None = None) -> int:
                 return 2
         report(mesh, name, sys.stdout)
         return 0
+    if args.command == "medial-axis":
+        return _medial_axis(args)
     parser.print_help()
     return 1
+
+
+#: Extensions read as point files (one point per line, or a numpy array).
+POINT_FORMATS = (".xyz", ".pts", ".txt", ".npy")
+
+
+def _add_medial_axis_parser(commands: Any) -> None:
+    p = commands.add_parser(
+        "medial-axis",
+        help="poles, inner balls, power crust, power shape and dual shape of a sample",
+        description="Computes the medial-axis approximations of a surface sample and writes "
+        "inner_balls.ply, poles.ply, power_shape.ply, dual_shape.ply and crust.ply to OUTDIR.")
+    p.add_argument("input", help="a point file (.xyz, .pts, .txt: x y z per line; .npy: an "
+                   "(n, 3) array) or a mesh (PLY, OBJ, OFF, STL) whose vertices are used")
+    p.add_argument("-o", "--output", required=True, metavar="OUTDIR", help="output folder")
+    p.add_argument("--samples", type=int, metavar="N",
+                   help="use N area-uniform samples of the mesh's surface instead of its vertices")
+    p.add_argument("--seed", type=int, default=0, help="seed of the surface samples (default 0)")
+    p.add_argument("--labels", choices=("power_crust", "mesh"), default="power_crust",
+                   help="label the poles by the power crust's propagation (default) or by "
+                   "the input mesh (closed meshes only)")
+    p.add_argument("--threads", type=int, default=None, help="worker threads (default: all)")
+    p.add_argument("--quiet", action="store_true", help="no progress lines")
+
+
+def _read_points(path: str) -> Any:
+    """An (n, 3) array from a text point file (extra columns ignored) or a .npy file."""
+    import numpy as np
+
+    if path.lower().endswith(".npy"):
+        return np.load(path, allow_pickle=False)
+    with open(path, "rb") as f:
+        lines = [ln.split(b"#", 1)[0] for ln in f.read().splitlines()]
+    rows = [ln for ln in lines if ln.strip()]
+    if not rows:
+        raise ValueError(f"{path}: no points")
+    columns = len(rows[0].split())
+    if columns < 3:
+        raise ValueError(f"{path}: expected at least 3 numbers per line, got {columns}")
+    values = np.array(b" ".join(rows).split(), dtype=bytes).astype(np.float64)
+    if values.size != columns * len(rows):
+        raise ValueError(f"{path}: every line must have {columns} numbers")
+    return values.reshape(-1, columns)[:, :3]
+
+
+def _medial_axis(args: Any) -> int:
+    import os
+
+    import shapequery as sq
+
+    name = "shapequery medial-axis"
+    mesh = None
+    try:
+        if os.path.splitext(args.input)[1].lower() in POINT_FORMATS:
+            if args.samples is not None or args.labels == "mesh":
+                print(f"{name}: --samples and --labels mesh need a mesh input", file=sys.stderr)
+                return 2
+            points = _read_points(args.input)
+            what = f"{len(points)} points from {args.input}"
+        else:
+            mesh = sq.load(args.input)
+            if args.samples is not None:
+                points = sq.sample_surface(mesh, args.samples, seed=args.seed).points
+                what = f"{len(points)} surface samples (seed {args.seed}) of {args.input}"
+            else:
+                points = mesh.vertices
+                what = f"the {len(points)} vertices of {args.input}"
+        print(f"{name}: {what}", file=sys.stderr)
+        result = sq.medial_axis(points, mesh=mesh if args.labels == "mesh" else None,
+                                threads=args.threads, progress=not args.quiet)
+        paths = result.save(args.output)
+    except (OSError, ValueError, sq.ShapeQueryError) as exc:
+        print(f"{name}: {exc}", file=sys.stderr)
+        return 2
+    t = sq.topology(result.crust)
+    genus = t.genus if t.genus is not None else "undefined"
+    print(f"samples        {len(result.points)}")
+    print(f"poles          {len(result.labels)} ({int((result.labels > 0).sum())} inner, "
+          f"{int((result.labels < 0).sum())} outer, {result.n_unlabeled} unlabeled; "
+          f"labels by {result.label_method})")
+    print(f"inner balls    {len(result.inner_balls)}")
+    for label, k in (("power shape", result.power_shape), ("dual shape", result.dual_shape)):
+        print(f"{label:<14} {len(k.vertices)} V, {len(k.edges)} E, {len(k.triangles)} F, "
+              f"{len(k.tetrahedra)} T, chi = {k.euler_characteristic}")
+    print(f"power crust    {t.vertices} vertices, {t.faces} faces, closed {t.is_closed}, "
+          f"genus {genus}, {t.components} components")
+    print("timings        " + ", ".join(f"{k} {v:.3f} s" for k, v in result.timings.items()))
+    for kind, path in paths.items():
+        print(f"wrote          {path}")
+    return 0
 
 
 if __name__ == "__main__":

@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['BoundaryRule', 'BoxMethod', 'CentroidMethod', 'Closure', 'HullMethod', 'InsideMethod', 'NormalWeighting', 'SphereMethod', 'VertexArea', 'aabb', 'angle_deficits', 'bounding_cylinder', 'bounding_sphere', 'centroid', 'check_mesh', 'contains', 'convex_hull', 'delaunay', 'face_areas', 'face_normals', 'gaussian_curvature', 'in_convex_hull', 'locate', 'mass_properties', 'minimal_enclosing_ball', 'minimal_enclosing_ball_of_balls', 'minimal_enclosing_circle', 'oriented_bounding_box', 'power_diagram', 'regular_triangulation', 'topology', 'vertex_areas', 'vertex_normals', 'voronoi', 'winding_number']
+__all__: list[str] = ['BoundaryRule', 'BoxMethod', 'CentroidMethod', 'Closure', 'HullMethod', 'InsideMethod', 'NormalWeighting', 'SphereMethod', 'VertexArea', 'aabb', 'angle_deficits', 'bounding_cylinder', 'bounding_sphere', 'centroid', 'check_mesh', 'contains', 'convex_hull', 'delaunay', 'face_areas', 'face_normals', 'gaussian_curvature', 'in_convex_hull', 'locate', 'mass_properties', 'minimal_enclosing_ball', 'minimal_enclosing_ball_of_balls', 'minimal_enclosing_circle', 'oriented_bounding_box', 'power_diagram', 'regular_triangulation', 'sample_surface', 'topology', 'vertex_areas', 'vertex_normals', 'voronoi', 'winding_number']
 class NormalWeighting:
     """
     Members:
@@ -477,6 +477,8 @@ def oriented_bounding_box(points: numpy.typing.NDArray[numpy.float64], method: B
 def power_diagram(points: numpy.typing.NDArray[numpy.float64], weights: numpy.typing.NDArray[numpy.float64], threads: typing.SupportsInt | typing.SupportsIndex, lo: numpy.typing.NDArray[numpy.float64] | None, hi: numpy.typing.NDArray[numpy.float64] | None, halfspaces: numpy.typing.NDArray[numpy.float64] | None) -> dict:
     ...
 def regular_triangulation(points: numpy.typing.NDArray[numpy.float64], weights: numpy.typing.NDArray[numpy.float64], threads: typing.SupportsInt | typing.SupportsIndex) -> dict:
+    ...
+def sample_surface(vertices: numpy.typing.NDArray[numpy.float64], offsets: numpy.typing.NDArray[numpy.int64] | None, indices: numpy.typing.NDArray[numpy.int64], count: typing.SupportsInt | typing.SupportsIndex, seed: typing.SupportsInt | typing.SupportsIndex) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.int64]]:
     ...
 def topology(vertices: numpy.typing.NDArray[numpy.float64], offsets: numpy.typing.NDArray[numpy.int64] | None, indices: numpy.typing.NDArray[numpy.int64]) -> dict:
     ...

@@ -91,6 +91,7 @@ def report(mesh: Mesh, name: str, out: TextIO) -> None:
     _mass_section(mesh, w, run)
     _bounding_volumes(mesh, run, w)
     _diagrams_section(mesh, w, run)
+    _medial_axis_section(mesh, w, run)
 
     w("Timings\n")
     for label, seconds in timings:
@@ -228,3 +229,47 @@ def _diagrams_section(mesh: Mesh, w: Callable[[str], Any], run: Callable[..., An
     else:
         w(f"  (cells not clipped: more than {CLIP_MAX_POINTS} vertices)\n")
     w("\n")
+
+
+#: Surface samples the report's medial-axis section draws (area-uniform, seed 0).
+MEDIAL_SAMPLES = 20_000
+
+
+def _medial_axis_section(mesh: Mesh, w: Callable[[str], Any], run: Callable[..., Any]) -> None:
+    """The medial-axis pipeline on area-uniform samples of the surface: B_I against B_V
+    (Amenta & Kolluri's Figure 1), and the power crust's topology against the input's."""
+    from .medial import voronoi_balls
+    from .pipeline import medial_axis
+    from .sampling import sample_surface
+
+    w(f"Medial axis ({MEDIAL_SAMPLES} area-uniform surface samples, seed 0)\n")
+    try:
+        points = run("sample_surface", lambda: sample_surface(mesh, MEDIAL_SAMPLES, seed=0)).points
+        ma = run("medial_axis", lambda: medial_axis(points))
+    except ShapeQueryError as exc:
+        w(f"  not defined: {exc}\n\n")
+        return
+    w(f"  poles              {len(ma.labels)} ({int((ma.labels > 0).sum())} inner, "
+      f"{int((ma.labels < 0).sum())} outer, {ma.n_unlabeled} unlabeled)\n")
+    w(f"  inner balls B_I    {len(ma.inner_balls)}\n")
+    t = topology(mesh)
+    if t.is_closed:
+        try:
+            bv = run("voronoi_balls", lambda: voronoi_balls(points, mesh))
+            w(f"  Voronoi balls B_V  {len(bv)} (every Voronoi vertex inside the mesh; "
+              f"B_V / B_I = {len(bv) / max(len(ma.inner_balls), 1):.2f})\n")
+        except ShapeQueryError as exc:
+            w(f"  Voronoi balls B_V  not defined: {exc}\n")
+    else:
+        w("  Voronoi balls B_V  not defined (the mesh is not closed)\n")
+    for label, k in (("power shape", ma.power_shape), ("dual shape", ma.dual_shape)):
+        w(f"  {label:<18} {len(k.vertices)} V, {len(k.edges)} E, {len(k.triangles)} F, "
+          f"{len(k.tetrahedra)} T: chi {k.euler_characteristic}\n")
+    c = topology(ma.crust)
+    genus = lambda g: g if g is not None else "undefined"  # noqa: E731
+    w(f"  power crust        {c.faces} faces, closed {c.is_closed}, {c.components} components, "
+      f"genus {genus(c.genus)}, chi {c.euler_characteristic}\n")
+    w(f"  input surface      closed {t.is_closed}, {t.components} components, "
+      f"genus {genus(t.genus)}, chi {t.euler_characteristic}\n")
+    w("  stages             " + ", ".join(f"{k} {v * 1e3:.0f} ms" for k, v in ma.timings.items())
+      + "\n\n")

@@ -41,14 +41,14 @@ import os
 import re
 import struct
 import warnings
-from typing import Any, Callable, Union
+from typing import Any, Callable, Literal, Union
 
 import numpy as np
 
 from ._errors import InvalidInputError, NotSupportedError
 from ._mesh import Mesh
 
-__all__ = ["SUPPORTED_FORMATS", "load"]
+__all__ = ["SUPPORTED_FORMATS", "WRITE_FORMATS", "load", "save", "save_balls", "save_complex"]
 
 #: The file formats :func:`load` reads, named by extension (case-insensitive).
 SUPPORTED_FORMATS = ("obj", "off", "ply", "stl")
@@ -850,3 +850,322 @@ def _read_stl(path: str) -> _Arrays:
 
 
 _READERS = {"obj": _read_obj, "off": _read_off, "ply": _read_ply}
+
+
+# --------------------------------------------------------------------------- writers
+
+#: The file formats :func:`save` writes.
+WRITE_FORMATS = ("ply", "off")
+PlyEncoding = Literal["binary", "ascii"]
+
+_NUMPY_TO_PLY = {
+    "i1": "char", "u1": "uchar", "i2": "short", "u2": "ushort", "i4": "int", "u4": "uint",
+    "f4": "float", "f8": "double",
+}  # fmt: skip
+
+
+def save(
+    path: PathLike,
+    mesh: Any,
+    *,
+    file_format: str | None = None,
+    encoding: PlyEncoding = "binary",
+) -> None:
+    """Write a polygon mesh (or a point cloud) to a PLY or OFF file.
+
+    Polygons are written as they are (nothing is triangulated); vertices are written
+    as doubles, so :func:`load` gives back the same arrays.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+    mesh : Mesh, trimesh.Trimesh or (vertices, faces)
+        A mesh without faces is written as a point cloud (PLY) or an OFF with no faces.
+    file_format : {"ply", "off"}, optional
+        Overrides the format deduced from the extension.
+    encoding : {"binary", "ascii"}
+        PLY only: binary little-endian (default) or ASCII. OFF is always ASCII.
+
+    Raises
+    ------
+    InvalidInputError
+        An unsupported extension or option, or a mesh with more than 2**31 - 1 vertices
+        (PLY indices are 32-bit).
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> import shapequery as sq
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "torus.ply"
+    >>> sq.save(path, sq.primitives.torus())
+    >>> sq.load(path).face_sizes[:3].tolist()
+    [4, 4, 4]
+    """
+    from ._mesh import as_mesh
+    from ._validate import choice
+
+    m = as_mesh(mesh)
+    path = _writable_path(path)
+    fmt = _write_format(path, file_format)
+    choice(encoding, "encoding", {"binary": 0, "ascii": 1})
+    if fmt == "off":
+        _write_off(path, m.vertices, m.offsets, m.indices)
+        return
+    vertex = {"x": m.vertices[:, 0], "y": m.vertices[:, 1], "z": m.vertices[:, 2]}
+    _write_ply(path, {"vertex": vertex}, m.n_vertices, encoding,
+               faces=("face", "vertex_indices", m.offsets, m.indices))
+
+
+def save_balls(
+    path: PathLike,
+    balls: Any,
+    *,
+    properties: dict[str, Any] | None = None,
+    encoding: PlyEncoding = "binary",
+) -> None:
+    """Write balls as a PLY point cloud: ``x, y, z`` and a ``radius`` property.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        A ``.ply`` file.
+    balls : Balls, or anything with ``centers`` (k, 3) and ``radii`` (k,)
+    properties : dict of str to (k,) arrays, optional
+        Further per-ball scalar properties (e.g. ``{"label": labels}``), written with
+        their own dtype (int8 as ``char``, bool as ``uchar``, int64 as ``int``).
+    encoding : {"binary", "ascii"}
+
+    Notes
+    -----
+    trimesh and Open3D read the file as a point cloud (Open3D drops ``radius``);
+    :func:`load` reads the centres as a mesh without faces.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> import numpy as np, shapequery as sq
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "balls.ply"
+    >>> sq.save_balls(path, sq.Balls(np.eye(3), np.array([0.5, 1.0, 2.0])))
+    >>> sq.load(path).n_vertices
+    3
+    """
+    from ._validate import choice, float_array
+
+    choice(encoding, "encoding", {"binary": 0, "ascii": 1})
+    try:
+        centers, radii = balls.centers, balls.radii
+    except AttributeError:
+        raise InvalidInputError(
+            f"balls must have .centers and .radii, got {type(balls).__name__}"
+        ) from None
+    centers = float_array(centers, "balls.centers")
+    radii = np.ascontiguousarray(radii, dtype=np.float64)
+    k = centers.shape[0]
+    if radii.shape != (k,):
+        raise InvalidInputError(f"balls.radii must have shape ({k},), got {radii.shape}")
+    columns: dict[str, np.ndarray] = {
+        "x": centers[:, 0], "y": centers[:, 1], "z": centers[:, 2], "radius": radii,
+    }
+    for name, values in (properties or {}).items():
+        array = np.asarray(values)
+        if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", name) or name in columns:
+            raise InvalidInputError(f"properties: bad or repeated property name {name!r}")
+        if array.shape != (k,):
+            raise InvalidInputError(f"properties[{name!r}] must have shape ({k},), got {array.shape}")
+        columns[name] = _ply_column(array, f"properties[{name!r}]")
+    _write_ply(_writable_path(path), {"vertex": columns}, k, encoding)
+
+
+def save_complex(
+    path: PathLike,
+    complex: Any,
+    *,
+    file_format: str | None = None,
+    encoding: PlyEncoding = "binary",
+) -> None:
+    """Write a simplicial complex for viewers: its vertices, edges and triangles.
+
+    Only the points the complex uses are written (renumbered in order). PLY gets a
+    ``vertex`` element, an ``edge`` element (``vertex1``, ``vertex2``: every edge of the
+    complex) and a ``face`` element (the triangles); OFF gets the triangles only.
+    Tetrahedra have no PLY or OFF element; their faces are among the triangles.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+    complex : SimplicialComplex
+    file_format : {"ply", "off"}, optional
+    encoding : {"binary", "ascii"}
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> import numpy as np, shapequery as sq
+    >>> k = sq.SimplicialComplex(np.eye(3), np.arange(3), np.array([[0, 1], [1, 2], [0, 2]]),
+    ...                          np.array([[0, 1, 2]]), np.zeros((0, 4), np.int64))
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "triangle.ply"
+    >>> sq.save_complex(path, k)
+    >>> sq.load(path).n_faces
+    1
+    """
+    from ._validate import choice
+
+    choice(encoding, "encoding", {"binary": 0, "ascii": 1})
+    points = np.asarray(complex.points, dtype=np.float64)
+    parts = [np.asarray(a, dtype=np.int64).reshape(-1)
+             for a in (complex.vertices, complex.edges, complex.triangles)]
+    used = np.unique(np.concatenate(parts)) if any(p.size for p in parts) else np.zeros(0, np.int64)
+    if used.size and (used[0] < 0 or used[-1] >= len(points)):
+        raise InvalidInputError(
+            f"complex refers to point {int(used[-1] if used[-1] >= len(points) else used[0])}, "
+            f"but has {len(points)} points"
+        )
+    renumber = np.full(len(points), -1, dtype=np.int64)
+    renumber[used] = np.arange(used.size)
+    vertices = points[used]
+    edges = renumber[np.asarray(complex.edges, dtype=np.int64).reshape(-1, 2)]
+    triangles = renumber[np.asarray(complex.triangles, dtype=np.int64).reshape(-1, 3)]
+    path = _writable_path(path)
+    fmt = _write_format(path, file_format)
+    offsets = np.arange(0, 3 * len(triangles) + 1, 3, dtype=np.int64)
+    if fmt == "off":
+        _write_off(path, vertices, offsets, triangles.reshape(-1))
+        return
+    columns = {"x": vertices[:, 0], "y": vertices[:, 1], "z": vertices[:, 2]}
+    _check_int32(len(vertices))
+    edge = {"vertex1": edges[:, 0].astype("<i4"), "vertex2": edges[:, 1].astype("<i4")}
+    _write_ply(path, {"vertex": columns, "edge": edge}, len(vertices), encoding,
+               faces=("face", "vertex_indices", offsets, triangles.reshape(-1)))
+
+
+def _writable_path(path: PathLike) -> str:
+    if not isinstance(path, (str, os.PathLike)):
+        raise TypeError(f"path must be a str or os.PathLike, got {type(path).__name__}")
+    return os.fsdecode(os.fspath(path))
+
+
+def _write_format(path: str, file_format: str | None) -> str:
+    if file_format is not None:
+        fmt = file_format.lower().lstrip(".") if isinstance(file_format, str) else None
+        if fmt not in WRITE_FORMATS:
+            raise InvalidInputError(f"file_format must be one of ply, off or None, got {file_format!r}")
+        return fmt
+    ext = os.path.splitext(path)[1].lower().lstrip(".")
+    if ext not in WRITE_FORMATS:
+        raise InvalidInputError(
+            f"{path}: cannot write a file with extension '.{ext}'; supported: ply, off "
+            "(file_format= overrides the extension)"
+        )
+    return ext
+
+
+def _ply_column(array: np.ndarray, name: str) -> np.ndarray:
+    if array.dtype == np.bool_:
+        return array.astype("u1")
+    if array.dtype.kind in "iu":
+        if array.dtype.itemsize <= 4:
+            return array.astype(array.dtype.newbyteorder("<"))
+        info = np.iinfo(np.int32)
+        if array.size and (array.min() < info.min or array.max() > info.max):
+            raise InvalidInputError(f"{name} does not fit a 32-bit PLY integer")
+        return array.astype("<i4")
+    if array.dtype.kind == "f":
+        return array.astype("<f4" if array.dtype.itemsize == 4 else "<f8")
+    raise InvalidInputError(f"{name} must be a boolean, integer or float array, got {array.dtype}")
+
+
+def _check_int32(n_vertices: int) -> None:
+    if n_vertices > np.iinfo(np.int32).max:
+        raise InvalidInputError(
+            f"PLY indices are 32-bit: cannot write {n_vertices} vertices")
+
+
+def _format_rows(columns: list) -> bytes:
+    """ASCII rows, one per element, floats with 17 significant digits (exact round trip)."""
+    if not columns or not len(columns[0]):
+        return b""
+    parts = []
+    for c in columns:
+        fmt = "%.17g" if c.dtype.kind == "f" else "%d"
+        parts.append(np.char.mod(fmt, c))
+    rows = parts[0]
+    for p in parts[1:]:
+        rows = np.char.add(np.char.add(rows, " "), p)
+    return ("\n".join(rows.tolist()) + "\n").encode()
+
+
+def _face_lines(offsets: np.ndarray, indices: np.ndarray) -> bytes:
+    sizes = np.diff(offsets)
+    if not len(sizes):
+        return b""
+    if sizes.min() == sizes.max():
+        k = int(sizes[0])
+        table = np.column_stack([np.full(len(sizes), k), indices.reshape(-1, k)])
+        return _format_rows([table[:, j] for j in range(k + 1)])
+    text = (" ".join(map(str, face)) for face in np.split(indices, offsets[1:-1]))
+    return ("\n".join(f"{s} {t}" for s, t in zip(sizes.tolist(), text)) + "\n").encode()
+
+
+def _write_off(path: str, vertices: np.ndarray, offsets: np.ndarray, indices: np.ndarray) -> None:
+    with open(path, "wb") as f:
+        f.write(f"OFF\n{len(vertices)} {len(offsets) - 1} 0\n".encode())
+        f.write(_format_rows([vertices[:, 0], vertices[:, 1], vertices[:, 2]]))
+        f.write(_face_lines(offsets, indices))
+
+
+def _write_ply(
+    path: str,
+    elements: dict[str, dict[str, np.ndarray]],
+    n_vertices: int,
+    encoding: str,
+    faces: tuple[str, str, np.ndarray, np.ndarray] | None = None,
+) -> None:
+    """Elements of scalar columns (in order), then optionally a list element of faces."""
+    header = ["ply", f"format {'binary_little_endian' if encoding == 'binary' else 'ascii'} 1.0",
+              "comment written by shapequery"]
+    for name, columns in elements.items():
+        count = len(next(iter(columns.values()))) if columns else 0
+        header.append(f"element {name} {count}")
+        for prop, values in columns.items():
+            header.append(f"property {_NUMPY_TO_PLY[values.dtype.str[1:]]} {prop}")
+    if faces is not None:
+        name, prop, offsets, indices = faces
+        sizes = np.diff(offsets)
+        _check_int32(n_vertices)
+        count_type = "uchar" if not len(sizes) or sizes.max() <= 255 else "uint"
+        header.append(f"element {name} {len(sizes)}")
+        header.append(f"property list {count_type} int {prop}")
+    with open(path, "wb") as f:
+        f.write(("\n".join(header) + "\nend_header\n").encode())
+        for columns in elements.values():
+            if encoding == "ascii":
+                f.write(_format_rows(list(columns.values())))
+            else:
+                cols = list(columns.items())
+                n = len(cols[0][1]) if cols else 0
+                table = np.empty(n, dtype=[(p, v.dtype.newbyteorder("<")) for p, v in cols])
+                for p, v in cols:
+                    table[p] = v
+                f.write(table.tobytes())
+        if faces is not None:
+            if encoding == "ascii":
+                f.write(_face_lines(offsets, indices))
+            else:
+                f.write(_face_bytes(offsets, indices, count_type))
+
+
+def _face_bytes(offsets: np.ndarray, indices: np.ndarray, count_type: str) -> bytes:
+    """Binary PLY face rows: the count, then the 32-bit indices, with no Python loop."""
+    sizes = np.diff(offsets)
+    m = len(sizes)
+    width = 1 if count_type == "uchar" else 4
+    starts = 4 * offsets[:-1] + width * np.arange(m)
+    buf = np.empty(4 * len(indices) + width * m, dtype=np.uint8)
+    is_count = np.zeros(buf.size, dtype=bool)
+    for b in range(width):
+        is_count[starts + b] = True
+    counts = sizes.astype("<u1" if width == 1 else "<u4").view(np.uint8).reshape(m, width)
+    for b in range(width):
+        buf[starts + b] = counts[:, b]
+    buf[~is_count] = indices.astype("<i4").view(np.uint8)
+    return buf.tobytes()

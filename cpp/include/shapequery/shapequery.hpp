@@ -21,6 +21,7 @@
 #include "shapequery/points.hpp"
 #include "shapequery/power_diagram.hpp"
 #include "shapequery/regular_triangulation.hpp"
+#include "shapequery/sample_surface.hpp"
 #include "shapequery/topology.hpp"
 #include "shapequery/types.hpp"
 #include "shapequery/version.hpp"

@@ -1,0 +1,220 @@
+"""The whole medial-axis pipeline in one call: :func:`medial_axis`.
+
+poles -> labels (the power crust's propagation, or a closed mesh, or oriented normals)
+-> the power crust and the power shape (one regular triangulation of the poles) ->
+the inner balls B_I -> their dual shape (the weighted alpha shape at alpha = 0).
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import threading
+import time
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from typing import Any, TextIO, TypeVar
+
+import numpy as np
+
+from ._mesh import Mesh
+from ._shapes import Balls, SimplicialComplex
+from ._typing import MeshLike
+from ._validate import points_array
+
+__all__ = ["MedialAxis", "medial_axis"]
+
+T = TypeVar("T")
+
+#: A stage running longer than this (seconds) gets a progress line on stderr.
+PROGRESS_AFTER = 1.0
+
+
+@dataclass(frozen=True)
+class MedialAxis:
+    """The medial-axis approximations of a surface sample (see :func:`medial_axis`).
+
+    Attributes
+    ----------
+    points : (n, 3) float64
+        The samples.
+    poles : Poles
+        The poles (``centers``, ``radii``, ``sample_poles``, ``from_box``).
+    labels : (m,) int8
+        Per pole: +1 inner, -1 outer, 0 unlabeled.
+    confidence : (m,) float64
+        The labeling's confidence per pole, in [0, 1].
+    label_method : {"power_crust", "mesh", "normals"}
+    inner_balls : Balls
+        B_I: the inner polar balls (the discrete medial axis transform).
+    power_shape : SimplicialComplex
+        The regular triangulation of the poles restricted to the inner poles (over
+        ``poles.centers``): powercrust's simplified medial axis.
+    dual_shape : SimplicialComplex
+        The dual complex of the union of the inner balls (over ``inner_balls.centers``),
+        homotopy equivalent to the union (Amenta & Kolluri, Theorem 14).
+    crust : Mesh
+        The power crust: polygons between inner and outer power cells.
+    timings : dict of str to float
+        Seconds per stage, in order.
+    """
+
+    points: np.ndarray
+    poles: Any
+    labels: np.ndarray
+    confidence: np.ndarray
+    label_method: str
+    inner_balls: Balls
+    power_shape: SimplicialComplex
+    dual_shape: SimplicialComplex
+    crust: Mesh
+    timings: dict[str, float] = field(default_factory=dict)
+
+    @property
+    def n_unlabeled(self) -> int:
+        """Poles left unlabeled (0 on a good sample)."""
+        return int(np.count_nonzero(self.labels == 0))
+
+    def save(self, outdir: str | os.PathLike[str]) -> dict[str, str]:
+        """Write the results for viewers into ``outdir`` (created if needed).
+
+        Files: ``inner_balls.ply`` (centres with a ``radius`` property), ``poles.ply``
+        (every pole with ``radius``, ``label``, ``confidence``, ``from_box``),
+        ``power_shape.ply`` and ``dual_shape.ply`` (vertices, edges, triangles),
+        ``crust.ply`` (the polygon mesh).
+
+        Returns
+        -------
+        dict of str to str
+            File kind -> path written.
+        """
+        from .io import save, save_balls, save_complex
+
+        os.makedirs(outdir, exist_ok=True)
+        paths = {k: os.path.join(os.fspath(outdir), f"{k}.ply")
+                 for k in ("inner_balls", "poles", "power_shape", "dual_shape", "crust")}
+        save_balls(paths["inner_balls"], self.inner_balls)
+        save_balls(paths["poles"], Balls(self.poles.centers, self.poles.radii), properties={
+            "label": self.labels, "confidence": self.confidence,
+            "from_box": np.asarray(self.poles.from_box, dtype=bool)})
+        save_complex(paths["power_shape"], self.power_shape)
+        save_complex(paths["dual_shape"], self.dual_shape)
+        save(paths["crust"], self.crust)
+        return paths
+
+
+def medial_axis(
+    points: Any,
+    *,
+    mesh: MeshLike | None = None,
+    normals: Any = None,
+    threads: int | None = None,
+    progress: bool | TextIO = False,
+) -> MedialAxis:
+    """Poles, labels, inner balls, power crust, power shape and dual shape of a sample.
+
+    Parameters
+    ----------
+    points : (n, 3) float array-like
+        Samples of a closed surface (at least 5, not coplanar, no exact duplicates);
+        a little noise avoids the exact-arithmetic slow path of cospherical input.
+    mesh : Mesh, optional
+        A closed mesh the samples lie on: poles are labeled by the point-in-mesh test.
+    normals : (n, 3) float array-like, optional
+        Oriented outward normals at the samples: poles are labeled by the side of the
+        sample's tangent plane. With neither, the power crust's labeling is used.
+    threads : int, optional
+        Worker threads of the triangulations (None: all cores).
+    progress : bool or text stream
+        Report the stages that take longer than a second (on stderr, or the stream).
+
+    Returns
+    -------
+    MedialAxis
+        With ``timings`` per stage: ``poles``, ``power_crust`` (labels, crust and power
+        shape from one regular triangulation of the poles), ``inner_balls``,
+        ``dual_shape``.
+
+    Examples
+    --------
+    >>> import numpy as np, shapequery as sq
+    >>> rng = np.random.default_rng(0)
+    >>> u = rng.normal(size=(4000, 3))
+    >>> sphere = u / np.linalg.norm(u, axis=1, keepdims=True) * (1 + 1e-4 * rng.random((4000, 1)))
+    >>> ma = sq.medial_axis(sphere)
+    >>> bool(np.abs(ma.inner_balls.radii - 1).max() < 0.05)   # the inner radii tend to R
+    True
+    >>> ma.dual_shape.euler_characteristic, sq.topology(ma.crust).genus
+    (1, 0)
+    """
+    from .crust import power_crust
+    from .medial import poles as compute_poles
+    from .union import dual_shape
+
+    samples = points_array(points, "points")
+    stream: TextIO | None = None
+    if progress is True:
+        stream = sys.stderr
+    elif progress:
+        stream = progress  # type: ignore[assignment]
+    timings: dict[str, float] = {}
+    stages = 4
+
+    def stage(k: int, name: str, fn: Callable[[], T]) -> T:
+        with _progress(stream, f"[{k}/{stages}] {name}") as done:
+            start = time.perf_counter()
+            result = fn()
+            timings[name] = time.perf_counter() - start
+            done(timings[name])
+        return result
+
+    p = stage(1, "poles", lambda: compute_poles(samples, threads=threads))
+    crust = stage(2, "power_crust", lambda: power_crust(
+        samples, poles=p, mesh=mesh, normals=normals, threads=threads))
+    method = "mesh" if mesh is not None else "normals" if normals is not None else "power_crust"
+
+    def inner() -> Balls:
+        keep = np.flatnonzero(crust.labels > 0)
+        return Balls(np.ascontiguousarray(p.centers[keep]), np.ascontiguousarray(p.radii[keep]))
+
+    balls = stage(3, "inner_balls", inner)
+    dual = stage(4, "dual_shape", lambda: dual_shape(balls.centers, balls.radii))
+    return MedialAxis(samples, p, crust.labels, crust.confidence, method, balls,
+                      crust.power_shape, dual, crust.mesh, timings)
+
+
+@contextmanager
+def _progress(stream: TextIO | None, label: str) -> Iterator[Callable[[float], None]]:
+    """A line on ``stream`` for a stage that runs longer than PROGRESS_AFTER seconds:
+    the elapsed time, refreshed while the (GIL-free) C++ work runs, then the total."""
+    if stream is None:
+        yield lambda seconds: None
+        return
+    stop = threading.Event()
+    shown = threading.Event()
+    start = time.perf_counter()
+    frames = "|/-\\"
+
+    def tick() -> None:
+        if stop.wait(PROGRESS_AFTER):
+            return
+        shown.set()
+        i = 0
+        while not stop.wait(0.2):
+            stream.write(f"\r{label} {frames[i % 4]} {time.perf_counter() - start:6.1f} s")
+            stream.flush()
+            i += 1
+
+    worker = threading.Thread(target=tick, daemon=True)
+    worker.start()
+    seconds: list[float] = []
+    try:
+        yield seconds.append
+    finally:
+        stop.set()
+        worker.join()
+        if shown.is_set():
+            total = seconds[0] if seconds else time.perf_counter() - start
+            stream.write(f"\r{label} done in {total:.1f} s\n")
+            stream.flush()

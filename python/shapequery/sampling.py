@@ -1,0 +1,81 @@
+"""Random samples of a mesh surface: :func:`sample_surface`."""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+
+from . import _core
+from ._errors import InvalidInputError
+from ._mesh import as_mesh
+from ._typing import MeshLike
+
+__all__ = ["SurfaceSamples", "sample_surface"]
+
+
+class SurfaceSamples(NamedTuple):
+    """Points on a surface and the face each lies on; unpacks as ``points, face_index``.
+
+    Attributes
+    ----------
+    points : (count, 3) float64
+    face_index : (count,) int64
+    """
+
+    points: np.ndarray
+    face_index: np.ndarray
+
+
+def sample_surface(mesh: MeshLike, count: int, *, seed: int = 0) -> SurfaceSamples:
+    """Points drawn independently and uniformly by area on a mesh's surface.
+
+    Parameters
+    ----------
+    mesh : Mesh, trimesh.Trimesh, or (vertices, faces)
+        Triangles are sampled as they are; a polygon of more than 3 corners as the fan
+        of triangles about its vertex centroid (the polygon itself when it is
+        star-shaped about that centroid, e.g. convex). Zero-area faces get no samples.
+    count : int
+        Number of samples (>= 0).
+    seed : int
+        Seed (>= 0) of the generator (mt19937_64, in blocks of 65536 samples each
+        seeded with ``(seed, block)``): the same mesh, count and seed give the same
+        samples on every machine and thread count.
+
+    Returns
+    -------
+    SurfaceSamples
+        ``(points, face_index)``: (count, 3) float64 and (count,) int64.
+
+    Raises
+    ------
+    InvalidInputError
+        A negative or non-integer count or seed, or an invalid mesh.
+    DegenerateInputError
+        ``count > 0`` and the surface has zero area.
+
+    Examples
+    --------
+    >>> import numpy as np, shapequery as sq
+    >>> points, faces = sq.sample_surface(sq.primitives.icosphere(2), 1000, seed=1)
+    >>> points.shape, faces.dtype.name
+    ((1000, 3), 'int64')
+    >>> bool(abs(np.linalg.norm(points, axis=1) - 1).max() < 0.05)  # near the unit sphere
+    True
+    """
+    m = as_mesh(mesh)
+    count = _integer(count, "count")
+    seed = _integer(seed, "seed")
+    if count < 0:
+        raise InvalidInputError(f"count must be >= 0, got {count}")
+    if not 0 <= seed < 2**64:
+        raise InvalidInputError(f"seed must be in [0, 2**64), got {seed}")
+    points, face_index = _core.sample_surface(*m._core_args, count, seed)
+    return SurfaceSamples(points, face_index)
+
+
+def _integer(value: object, name: str) -> int:
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
+        raise InvalidInputError(f"{name} must be an integer, got {type(value).__name__}")
+    return int(value)
