@@ -174,9 +174,12 @@ def run_powercrust(exe: str, points: np.ndarray, seed: int, limit: int,
         if status != 0:
             why = "timed out" if status == -9 else f"failed (status {status}; memory limit?)"
             return {"error": why, "wall": wall, "cpu": cpu, "rss": rss}
-        # poleinfo: a header line, then x y z r^2 label d per pole (label 2 = inner)
-        labels = np.loadtxt(os.path.join(folder, "poleinfo"), skiprows=1, usecols=4,
-                            max_rows=2 * len(points) + 16, ndmin=1)
+        # poleinfo: "poles faces", then x y z r^2 label d per pole (label 2 = inner), then
+        # the power shape's faces
+        info = os.path.join(folder, "poleinfo")
+        with open(info) as f:
+            n_poles = int(f.readline().split()[0])
+        labels = np.loadtxt(info, skiprows=1, usecols=4, max_rows=n_poles, ndmin=1)
         with open(os.path.join(folder, "pc.off")) as f:
             f.readline()
             faces = int(f.readline().split()[1])
@@ -276,7 +279,7 @@ def report(rec: dict[str, Any]) -> None:
     if pc and "inner" in pc and "seconds" in p:
         print(f"    powercrust: inner poles {pc['inner']}, crust faces {pc['crust_faces']}")
         print(f"  ratio powercrust / pipeline: time {pc['wall'] / p['wall']:.1f}x (process wall), "
-              f"memory {pc['rss'] / p['rss']:.1f}x")
+              f"{pc['cpu'] / p['cpu']:.1f}x (process cpu), memory {pc['rss'] / p['rss']:.1f}x")
 
 
 def summary(records: list[dict[str, Any]]) -> None:
@@ -290,7 +293,9 @@ def summary(records: list[dict[str, Any]]) -> None:
         if "stages" in p and pc:
             if "inner" in pc:
                 t, m = pc["wall"] / p["wall"], pc["rss"] / p["rss"]
-                print(f"  {'PASS' if t >= 5 else 'FAIL'} pipeline >= 5x faster than powercrust ({tag}): {t:.1f}x")
+                c = pc["cpu"] / p["cpu"]
+                print(f"  {'PASS' if t >= 5 else 'FAIL'} pipeline >= 5x faster than powercrust ({tag}): "
+                      f"{t:.1f}x wall ({c:.1f}x cpu)")
                 print(f"  {'PASS' if m >= 4 else 'FAIL'} pipeline <= 1/4 of powercrust's memory ({tag}): {1 / m:.3f}")
             else:
                 print(f"  PASS pipeline finished where powercrust {pc['error']} ({tag})")

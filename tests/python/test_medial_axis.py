@@ -1,0 +1,198 @@
+"""medial_axis (the whole pipeline), its files, the ``shapequery medial-axis`` command and
+the report's medial-axis section. The stages are tested in their own files; here the
+oracles are the shapes' known medial axes and topology, and the files read back."""
+
+from __future__ import annotations
+
+import io
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import shapequery as sq
+import shapequery.pipeline as pipeline
+from conftest import load_data_mesh
+
+
+def sphere_samples(n: int, seed: int = 0, noise: float = 1e-4) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    u = rng.normal(size=(n, 3))
+    return u / np.linalg.norm(u, axis=1, keepdims=True) * (1 + noise * rng.random((n, 1)))
+
+
+def torus_samples(n: int, seed: int = 0, major: float = 1.0, minor: float = 0.4) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    u, v = rng.random((2, 4 * n)) * 2 * np.pi
+    keep = rng.random(4 * n) < (major + minor * np.cos(v)) / (major + minor)
+    u, v = u[keep][:n], v[keep][:n]
+    ring = major + minor * np.cos(v)
+    p = np.column_stack([ring * np.cos(u), ring * np.sin(u), minor * np.sin(v)])
+    return p + rng.normal(scale=1e-5, size=p.shape)
+
+
+@pytest.fixture(scope="module")
+def sphere() -> sq.MedialAxis:
+    return sq.medial_axis(sphere_samples(3000))
+
+
+@pytest.fixture(scope="module")
+def torus() -> sq.MedialAxis:
+    return sq.medial_axis(torus_samples(6000))
+
+
+def test_sphere(sphere) -> None:
+    b = sphere.inner_balls
+    assert len(b) > 0 and sphere.label_method == "power_crust"
+    assert np.abs(b.radii - 1).max() < 0.05
+    assert np.linalg.norm(b.centers, axis=1).max() < 0.05
+    assert sphere.dual_shape.euler_characteristic == 1  # a ball
+    t = sq.topology(sphere.crust)
+    assert t.is_closed and t.genus == 0 and t.components == 1
+    assert sphere.n_unlabeled == 0
+    # inner balls are the poles labeled inner
+    inner = np.flatnonzero(sphere.labels > 0)
+    np.testing.assert_array_equal(b.centers, sphere.poles.centers[inner])
+    np.testing.assert_array_equal(b.radii, sphere.poles.radii[inner])
+
+
+def test_torus(torus) -> None:
+    b = torus.inner_balls
+    core = np.abs(np.hypot(b.centers[:, 0], b.centers[:, 1]) - 1)
+    assert np.median(core) < 0.02 and np.median(np.abs(b.centers[:, 2])) < 0.02
+    assert np.median(np.abs(b.radii - 0.4)) < 0.02
+    assert torus.dual_shape.euler_characteristic == 0  # homotopy equivalent to the solid torus
+    t = sq.topology(torus.crust)
+    assert t.is_closed and t.genus == 1
+
+
+def test_errors_shrink_with_density() -> None:
+    # Theorem 16: the inner balls' union converges to the solid as the sampling gets denser
+    errors = []
+    for n in (1000, 8000):
+        b = sq.medial_axis(sphere_samples(n, seed=n)).inner_balls
+        errors.append(np.abs(b.radii - 1).max())
+    assert errors[1] < errors[0]
+
+
+def test_timings(sphere) -> None:
+    assert list(sphere.timings) == ["poles", "power_crust", "inner_balls", "dual_shape"]
+    assert all(t >= 0 for t in sphere.timings.values())
+
+
+def test_mesh_labels_agree_with_the_power_crust() -> None:
+    data = load_data_mesh("libigl/bunny.off")
+    mesh = data.mesh()
+    points = sq.sample_surface(mesh, 8000, seed=1).points
+    by_mesh = sq.medial_axis(points, mesh=mesh)
+    by_crust = sq.medial_axis(points)
+    assert by_mesh.label_method == "mesh"
+    np.testing.assert_array_equal(by_mesh.poles.centers, by_crust.poles.centers)
+    agree = np.mean(by_mesh.labels == by_crust.labels)
+    assert agree > 0.95, agree
+
+
+def test_save_writes_files_that_read_back(sphere, tmp_path) -> None:
+    paths = sphere.save(tmp_path / "out")
+    assert sorted(paths) == ["crust", "dual_shape", "inner_balls", "poles", "power_shape"]
+    assert all(os.path.isfile(p) for p in paths.values())
+    np.testing.assert_array_equal(sq.load(paths["inner_balls"]).vertices, sphere.inner_balls.centers)
+    np.testing.assert_array_equal(sq.load(paths["poles"]).vertices, sphere.poles.centers)
+    crust = sq.load(paths["crust"])
+    np.testing.assert_array_equal(crust.vertices, sphere.crust.vertices)
+    np.testing.assert_array_equal(crust.indices, sphere.crust.indices)
+    header = Path(paths["poles"]).read_bytes().split(b"end_header")[0]
+    for prop in (b"radius", b"char label", b"confidence", b"uchar from_box"):
+        assert prop in header
+    assert sq.load(paths["dual_shape"]).n_faces == len(sphere.dual_shape.triangles)
+
+
+def test_progress_lines(monkeypatch) -> None:
+    monkeypatch.setattr(pipeline, "PROGRESS_AFTER", 0.0)
+    stream = io.StringIO()
+    sq.medial_axis(sphere_samples(3000), progress=stream)
+    text = stream.getvalue()
+    for stage in ("[1/4] poles", "[2/4] power_crust", "[4/4] dual_shape"):
+        assert stage in text
+    assert "done in" in text
+    quiet = io.StringIO()
+    sq.medial_axis(sphere_samples(200), progress=quiet)  # fast stages print nothing
+    assert quiet.getvalue() == ""
+
+
+def test_bad_input() -> None:
+    with pytest.raises(sq.InvalidInputError):
+        sq.medial_axis(np.zeros((4, 3)))
+    with pytest.raises(sq.InvalidInputError, match="^points must have shape"):
+        sq.medial_axis(np.zeros((10, 2)))
+    p = sphere_samples(100)
+    p[3, 1] = np.nan
+    with pytest.raises(sq.InvalidInputError, match=r"points\[3\] is not finite"):
+        sq.medial_axis(p)
+
+
+# ----------------------------------------------------------------------------- the CLI
+
+
+def _run(*args: str) -> subprocess.CompletedProcess:
+    env = dict(os.environ)
+    package_parent = str(Path(sq.__file__).resolve().parents[1])
+    env["PYTHONPATH"] = os.pathsep.join([package_parent, env.get("PYTHONPATH", "")])
+    return subprocess.run([sys.executable, "-m", "shapequery", *args], capture_output=True,
+                          text=True, env=env, timeout=300)
+
+
+def test_cli_on_a_point_file(tmp_path) -> None:
+    points = torus_samples(3000, seed=2)
+    np.savetxt(tmp_path / "torus.xyz", points, fmt="%.17g")
+    result = _run("medial-axis", str(tmp_path / "torus.xyz"), "-o", str(tmp_path / "out"))
+    assert result.returncode == 0, result.stderr
+    assert "samples        3000" in result.stdout
+    assert "genus 1" in result.stdout and "closed True" in result.stdout
+    for name in ("inner_balls", "poles", "power_shape", "dual_shape", "crust"):
+        assert (tmp_path / "out" / f"{name}.ply").is_file()
+    expected = sq.medial_axis(points)  # the same numbers as the API
+    assert len(sq.load(tmp_path / "out" / "inner_balls.ply").vertices) == len(expected.inner_balls)
+
+
+def test_cli_on_npy_and_on_mesh_samples(tmp_path) -> None:
+    np.save(tmp_path / "s.npy", sphere_samples(1000))
+    result = _run("medial-axis", str(tmp_path / "s.npy"), "-o", str(tmp_path / "a"), "--quiet")
+    assert result.returncode == 0, result.stderr
+    mesh = tmp_path / "torus.ply"
+    sq.save(mesh, sq.primitives.torus(major_segments=96, minor_segments=48))
+    result = _run("medial-axis", str(mesh), "-o", str(tmp_path / "b"), "--samples", "4000",
+                  "--seed", "3", "--labels", "mesh")
+    assert result.returncode == 0, result.stderr
+    assert "4000 surface samples (seed 3)" in result.stderr
+    assert "labels by mesh" in result.stdout
+    result = _run("medial-axis", str(mesh), "-o", str(tmp_path / "c"))  # the 4608 vertices
+    assert result.returncode == 0, result.stderr
+    assert "samples        4608" in result.stdout
+
+
+def test_cli_errors(tmp_path) -> None:
+    result = _run("medial-axis", str(tmp_path / "missing.xyz"), "-o", str(tmp_path / "o"))
+    assert result.returncode == 2 and "missing.xyz" in result.stderr
+    (tmp_path / "flat.xyz").write_text("".join(f"{i} {j} 0\n" for i in range(4) for j in range(4)))
+    result = _run("medial-axis", str(tmp_path / "flat.xyz"), "-o", str(tmp_path / "o"))
+    assert result.returncode == 2 and "coplanar" in result.stderr
+    np.save(tmp_path / "s.npy", sphere_samples(100))
+    result = _run("medial-axis", str(tmp_path / "s.npy"), "-o", str(tmp_path / "o"),
+                  "--samples", "10")
+    assert result.returncode == 2 and "need a mesh input" in result.stderr
+
+
+def test_report_has_a_medial_axis_section() -> None:
+    result = _run("report")
+    assert result.returncode == 0, result.stderr
+    out = result.stdout
+    assert "Medial axis (20000 area-uniform surface samples, seed 0)" in out
+    b_i = int(out.split("inner balls B_I")[1].split()[0])
+    b_v = int(out.split("Voronoi balls B_V")[1].split()[0])
+    assert b_v > b_i > 0  # the paper's Figure 1 finding
+    assert "genus 1, chi 0" in out.split("power crust        ")[1].split("\n")[0]
+    assert "dual shape" in out
