@@ -31,6 +31,7 @@ from .bounds import (
     minimal_enclosing_circle,
     oriented_bounding_box,
 )
+from .crust import PoleLabels, PowerCrust, label_poles, power_crust
 from .curvature import angle_deficits, gaussian_curvature, vertex_areas
 from .diagrams import (
     ClippedCells,
@@ -66,6 +67,8 @@ __all__ = [
     "NotClosedError",
     "NotSupportedError",
     "OrientedBox",
+    "PoleLabels",
+    "PowerCrust",
     "PowerDiagram",
     "ShapeQueryError",
     "SimplicialComplex",
@@ -84,11 +87,13 @@ __all__ = [
     "face_normals",
     "gaussian_curvature",
     "in_convex_hull",
+    "label_poles",
     "load",
     "mass_properties",
     "minimal_enclosing_ball",
     "minimal_enclosing_circle",
     "oriented_bounding_box",
+    "power_crust",
     "power_diagram",
     "primitives",
     "regular_triangulation",

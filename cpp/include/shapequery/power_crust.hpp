@@ -1,0 +1,82 @@
+// The power crust (Amenta, Choi & Kolluri 2001): the poles of a surface sample
+// labeled inner / outer by propagation over their power diagram, the surface
+// that separates inner from outer power cells, and the power shape (the
+// regular triangulation of the poles restricted to the inner ones).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "shapequery/export.hpp"
+#include "shapequery/points.hpp"
+#include "shapequery/poles.hpp"
+#include "shapequery/simplicial_complex.hpp"
+#include "shapequery/types.hpp"
+
+namespace shapequery {
+
+struct PowerCrustOptions {
+  /// Worker threads for the regular triangulation of the poles, as
+  /// DelaunayOptions::threads (0 = one per core, 1 = sequential).
+  int threads = 0;
+  /// Optional fixed labels, one per pole (+1 inner, -1 outer, 0 unlabeled),
+  /// e.g. from a closed mesh or oriented normals: no propagation, the
+  /// confidence is |label|. Null: the power crust's propagation.
+  const std::int8_t* labels = nullptr;
+  /// Neighbouring poles get the same label only when their balls meet at an
+  /// angle whose cosine, (r1^2 + r2^2 - d^2) / (2 r1 r2), exceeds this
+  /// (0: the balls meet at more than a right angle; precondition in [-1, 1)).
+  double deep_intersection = 0.0;
+  /// Poles whose centre lies outside the samples' bounding box enlarged by
+  /// this fraction of its diagonal on every side start outer (with the box
+  /// poles). Precondition: >= 0.
+  double box_margin = 0.05;
+  /// False: labels and confidence only (no crust, no power shape).
+  bool crust = true;
+};
+
+/// The labels, the crust and the power shape; pole indices are the caller's.
+struct PowerCrust {
+  /// m labels: +1 inner, -1 outer, 0 unlabeled (also for entries of `poles`
+  /// that are no sample's pole).
+  std::vector<std::int8_t> labels;
+  /// m values in [0, 1]: |in - out| of the propagation when the pole was
+  /// labeled (1 for the box poles and poles outside the enlarged box), 0 for
+  /// unlabeled poles.
+  std::vector<double> confidence;
+  index_t n_unlabeled = 0;
+  /// The crust: k x 3 power vertices (weighted circumcentres of the regular
+  /// triangulation of the poles, each once) and its polygons in CSR form
+  /// (face_offsets: f + 1), counter-clockwise seen from the outer side.
+  std::vector<double> vertices;
+  std::vector<index_t> face_offsets{0};
+  std::vector<index_t> face_indices;
+  /// f x 2: the inner and the outer pole each face separates.
+  std::vector<index_t> face_poles;
+  /// Inner-outer faces left out because they are unbounded (the crust has a
+  /// hole there); 0 for a well-sampled closed surface.
+  index_t n_open_faces = 0;
+  /// The regular triangulation of the poles restricted to the inner poles:
+  /// every simplex whose vertices are all inner (indices into the poles).
+  SimplicialComplex power_shape;
+};
+
+/// Labels the poles of `samples` and builds the power crust and power shape
+/// from ONE regular triangulation of the poles (weights = squared radii);
+/// only poles that are some sample's pole take part. Labeling (the power
+/// crust's priority-queue propagation): box poles and poles outside the
+/// enlarged bounding box start outer with confidence 1; labeling a pole with
+/// confidence c passes c * w to unlabeled neighbours, on the same side over
+/// regular-triangulation edges whose balls intersect deeply (w = the cosine
+/// above), on the other side to the other pole of each of its samples (w = -cos
+/// of the angle between the two poles seen from the sample); the pole whose
+/// in/out evidence is the most one-sided is labeled next. Every pole is taken
+/// from the queue at most once (no recursion, work linear in the edges).
+/// Hidden poles (no power cell) still get labels through their samples.
+/// @throws InvalidInput for bad samples, poles (shapes, indices, non-finite
+///         values, negative radii) or options
+/// @throws DegenerateInput when the poles do not span space
+SHAPEQUERY_EXPORT PowerCrust power_crust(const PointsView& samples, const PolesView& poles,
+                                         const PowerCrustOptions& options = {});
+
+}  // namespace shapequery

@@ -1,0 +1,381 @@
+// The power crust on the arrays of the public power_diagram() of the poles: no
+// CGAL in this translation unit (the triangulation is built by
+// regular_triangulation.cpp's instantiation), so it compiles in seconds.
+#include "shapequery/power_crust.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "shapequery/error.hpp"
+#include "shapequery/power_diagram.hpp"
+
+namespace shapequery {
+
+namespace {
+
+std::string number(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+void check_input(const PointsView& samples, const PolesView& poles,
+                 const PowerCrustOptions& options) {
+  check_points(samples, "samples");
+  if (samples.dim != 3) throw InvalidInput("samples must have shape (n, 3)");
+  if (poles.n_samples != samples.n)
+    throw InvalidInput("poles are of " + std::to_string(poles.n_samples) + " samples, got " +
+                       std::to_string(samples.n) + " samples");
+  if (poles.n_poles < 0 || (poles.n_poles > 0 && (!poles.centers || !poles.radii)) ||
+      (samples.n > 0 && !poles.sample_poles))
+    throw InvalidInput("poles: missing arrays");
+  for (index_t i = 0; i < poles.n_poles; ++i) {
+    const double* c = poles.centers + 3 * i;
+    if (!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(c[2]))
+      throw InvalidInput("poles.centers[" + std::to_string(i) + "] is not finite");
+    if (!std::isfinite(poles.radii[i]) || poles.radii[i] < 0)
+      throw InvalidInput("poles.radii[" + std::to_string(i) + "] must be finite and >= 0, got " +
+                         number(poles.radii[i]));
+  }
+  for (index_t k = 0; k < 2 * samples.n; ++k) {
+    const index_t p = poles.sample_poles[k];
+    if (p < 0 || p >= poles.n_poles)
+      throw InvalidInput("poles.sample_poles[" + std::to_string(k / 2) + ", " +
+                         std::to_string(k % 2) + "] = " + std::to_string(p) +
+                         " is out of range [0, " + std::to_string(poles.n_poles) + ")");
+  }
+  if (options.labels)
+    for (index_t i = 0; i < poles.n_poles; ++i)
+      if (options.labels[i] < -1 || options.labels[i] > 1)
+        throw InvalidInput("labels[" + std::to_string(i) + "] must be -1, 0 or 1, got " +
+                           std::to_string(int(options.labels[i])));
+  if (!(options.deep_intersection >= -1 && options.deep_intersection < 1))
+    throw InvalidInput("deep_intersection must be in [-1, 1), got " +
+                       number(options.deep_intersection));
+  if (!(options.box_margin >= 0) || !std::isfinite(options.box_margin))
+    throw InvalidInput("box_margin must be finite and >= 0, got " + number(options.box_margin));
+}
+
+/// The power vertex of a cell (the point of equal power distance |x - p|^2 - w
+/// to its four weighted points), by Cramer's rule relative to the first
+/// point in T. Real is double or __float128.
+template <class Real>
+bool cramer(const double* centers, const double* weights, const index_t* cell, double* out,
+            double min_sine) {
+  Real a[3], r[3][3], rhs[3];
+  for (int c = 0; c < 3; ++c) a[c] = centers[3 * cell[0] + c];
+  for (int k = 0; k < 3; ++k) {
+    Real len2 = 0;
+    for (int c = 0; c < 3; ++c) {
+      r[k][c] = Real(centers[3 * cell[k + 1] + c]) - a[c];
+      len2 += r[k][c] * r[k][c];
+    }
+    rhs[k] = (len2 - (Real(weights[cell[k + 1]]) - Real(weights[cell[0]]))) / 2;
+  }
+  const Real m0 = r[1][1] * r[2][2] - r[1][2] * r[2][1];
+  const Real m1 = r[1][2] * r[2][0] - r[1][0] * r[2][2];
+  const Real m2 = r[1][0] * r[2][1] - r[1][1] * r[2][0];
+  const Real det = r[0][0] * m0 + r[0][1] * m1 + r[0][2] * m2;
+  if (min_sine > 0) {
+    // |det| / (|b| |c| |e|): small for a nearly flat cell, whose power vertex
+    // double arithmetic cannot place (the poles of one sample are nearly
+    // cospherical with it, so the crust has many such cells).
+    double l[3];
+    for (int k = 0; k < 3; ++k)
+      l[k] = std::sqrt(double(r[k][0] * r[k][0] + r[k][1] * r[k][1] + r[k][2] * r[k][2]));
+    if (!(std::abs(double(det)) > min_sine * l[0] * l[1] * l[2])) return false;
+  }
+  // x = (rhs0 (c x e) + rhs1 (e x b) + rhs2 (b x c)) / det
+  const Real ce[3] = {m0, m1, m2};
+  const Real eb[3] = {r[2][1] * r[0][2] - r[2][2] * r[0][1], r[2][2] * r[0][0] - r[2][0] * r[0][2],
+                      r[2][0] * r[0][1] - r[2][1] * r[0][0]};
+  const Real bc[3] = {r[0][1] * r[1][2] - r[0][2] * r[1][1], r[0][2] * r[1][0] - r[0][0] * r[1][2],
+                      r[0][0] * r[1][1] - r[0][1] * r[1][0]};
+  for (int c = 0; c < 3; ++c)
+    out[c] = double(a[c] + (rhs[0] * ce[c] + rhs[1] * eb[c] + rhs[2] * bc[c]) / det);
+  return true;
+}
+
+/// The power vertex in double, or in quadruple precision for a nearly flat cell.
+void power_vertex(const double* centers, const double* weights, const index_t* cell,
+                  double* out) {
+#ifdef __SIZEOF_FLOAT128__
+  if (!cramer<double>(centers, weights, cell, out, 1e-3))
+    cramer<__float128>(centers, weights, cell, out, 0.0);
+#else
+  if (!cramer<long double>(centers, weights, cell, out, 1e-3))
+    cramer<long double>(centers, weights, cell, out, 0.0);
+#endif
+}
+
+/// Adjacency in CSR form with one weight per directed entry.
+struct Graph {
+  std::vector<index_t> offsets, targets;
+  std::vector<double> weights;
+
+  /// From undirected (a, b, w) triples, both directions.
+  static Graph from_edges(index_t n, const std::vector<index_t>& ends,
+                          const std::vector<double>& w) {
+    Graph g;
+    g.offsets.assign(static_cast<std::size_t>(n) + 1, 0);
+    for (index_t e : ends) ++g.offsets[e + 1];
+    for (index_t i = 0; i < n; ++i) g.offsets[i + 1] += g.offsets[i];
+    g.targets.resize(ends.size());
+    g.weights.resize(ends.size());
+    std::vector<index_t> fill(g.offsets.begin(), g.offsets.end() - 1);
+    for (std::size_t e = 0; e < w.size(); ++e) {
+      const index_t a = ends[2 * e], b = ends[2 * e + 1];
+      g.targets[fill[a]] = b;
+      g.weights[fill[a]++] = w[e];
+      g.targets[fill[b]] = a;
+      g.weights[fill[b]++] = w[e];
+    }
+    return g;
+  }
+};
+
+/// The priority-queue propagation over compact pole indices (0..k).
+/// `seed_out[i]`: starts outer with confidence 1.
+void propagate(const Graph& same, const Graph& opposite, const std::vector<char>& seed_out,
+               double deep, std::vector<std::int8_t>& label, std::vector<double>& confidence) {
+  const auto k = static_cast<index_t>(seed_out.size());
+  std::vector<double> in(static_cast<std::size_t>(k), 0.0), out(in), key(in);
+  label.assign(static_cast<std::size_t>(k), 0);
+  confidence.assign(static_cast<std::size_t>(k), 0.0);
+  std::vector<char> done(static_cast<std::size_t>(k), 0);
+  // One-sided evidence first (its strength), then mixed evidence by its
+  // margin, after every one-sided pole.
+  const auto priority = [&](index_t p) {
+    if (in[p] == 0) return out[p];
+    if (out[p] == 0) return in[p];
+    return std::abs(in[p] - out[p]) - 1;
+  };
+  std::priority_queue<std::pair<double, index_t>> heap;
+  for (index_t p = 0; p < k; ++p)
+    if (seed_out[p]) {
+      out[p] = 1;
+      key[p] = 1;
+      heap.push({1.0, p});
+    }
+  const auto offer = [&](index_t q, bool inner, double value) {
+    if (done[q] || !(value > 0)) return;
+    double& slot = inner ? in[q] : out[q];
+    if (value <= slot) return;
+    slot = value;
+    key[q] = priority(q);
+    heap.push({key[q], q});  // older entries of q go stale
+  };
+  while (!heap.empty()) {
+    const auto [pri, p] = heap.top();
+    heap.pop();
+    if (done[p] || pri != key[p]) continue;
+    done[p] = 1;
+    if (in[p] == out[p]) continue;  // no side preferred: stays unlabeled
+    const bool inner = in[p] > out[p];
+    label[p] = inner ? 1 : -1;
+    confidence[p] = std::abs(in[p] - out[p]);
+    const double value = std::max(in[p], out[p]);
+    for (index_t e = same.offsets[p]; e < same.offsets[p + 1]; ++e)
+      if (same.weights[e] > deep) offer(same.targets[e], inner, value * same.weights[e]);
+    for (index_t e = opposite.offsets[p]; e < opposite.offsets[p + 1]; ++e)
+      offer(opposite.targets[e], !inner, value * opposite.weights[e]);
+  }
+}
+
+}  // namespace
+
+PowerCrust power_crust(const PointsView& samples, const PolesView& poles,
+                       const PowerCrustOptions& options) {
+  check_input(samples, poles, options);
+  const index_t m = poles.n_poles, n = samples.n;
+  if (n < 1) throw DegenerateInput("samples: need at least 1 sample, got 0");
+
+  // The poles that are some sample's pole, compacted (their order kept).
+  std::vector<index_t> compact(static_cast<std::size_t>(m), -1), original;
+  for (index_t k = 0; k < 2 * n; ++k) compact[poles.sample_poles[k]] = 0;
+  for (index_t i = 0; i < m; ++i)
+    if (compact[i] == 0) {
+      compact[i] = static_cast<index_t>(original.size());
+      original.push_back(i);
+    }
+  const auto k = static_cast<index_t>(original.size());
+  std::vector<double> centers(static_cast<std::size_t>(3 * k)), weights(static_cast<std::size_t>(k));
+  for (index_t j = 0; j < k; ++j) {
+    const index_t i = original[j];
+    for (int c = 0; c < 3; ++c) centers[3 * j + c] = poles.centers[3 * i + c];
+    weights[j] = poles.radii[i] * poles.radii[i];
+  }
+
+  // ONE regular triangulation of the poles and its power diagram's ridges.
+  VoronoiOptions vo;
+  vo.threads = options.threads;
+  PowerDiagram pd;
+  try {
+    pd = power_diagram(points_view(centers.data(), k, 3), weights.data(), vo);
+  } catch (const DegenerateInput& e) {
+    throw DegenerateInput(std::string("poles: ") + e.what());
+  }
+  const Triangulation& tr = pd.triangulation;
+  // Representative of every compact pole: itself, its duplicate group's
+  // smallest index, or itself when hidden (not a vertex).
+  std::vector<index_t> rep(static_cast<std::size_t>(k));
+  for (index_t j = 0; j < k; ++j) rep[j] = tr.vertex_map[j] >= 0 ? tr.vertex_map[j] : j;
+
+  std::vector<std::int8_t> label;
+  std::vector<double> confidence;
+  if (options.labels) {
+    label.resize(static_cast<std::size_t>(k));
+    confidence.resize(static_cast<std::size_t>(k));
+    for (index_t j = 0; j < k; ++j) {
+      label[j] = options.labels[original[j]];
+      confidence[j] = label[j] != 0 ? 1.0 : 0.0;
+    }
+  } else {
+    const auto n_ridges = static_cast<index_t>(pd.ridge_points.size() / 2);
+    std::vector<double> w_same(static_cast<std::size_t>(n_ridges));
+    for (index_t r = 0; r < n_ridges; ++r) {
+      const index_t a = pd.ridge_points[2 * r], b = pd.ridge_points[2 * r + 1];
+      const double ra = std::sqrt(weights[a]), rb = std::sqrt(weights[b]);
+      double d2 = 0;
+      for (int c = 0; c < 3; ++c) d2 += (centers[3 * a + c] - centers[3 * b + c]) *
+                                        (centers[3 * a + c] - centers[3 * b + c]);
+      w_same[r] = ra > 0 && rb > 0
+                      ? std::clamp((weights[a] + weights[b] - d2) / (2 * ra * rb), -1.0, 1.0)
+                      : -1.0;
+    }
+    std::vector<index_t> opp_ends;
+    std::vector<double> w_opp;
+    opp_ends.reserve(static_cast<std::size_t>(2 * n));
+    w_opp.reserve(static_cast<std::size_t>(n));
+    for (index_t s = 0; s < n; ++s) {
+      const index_t a = rep[compact[poles.sample_poles[2 * s]]];
+      const index_t b = rep[compact[poles.sample_poles[2 * s + 1]]];
+      if (a == b) continue;
+      const double* x = samples.row(s);
+      double u[3], v[3], uu = 0, vv = 0, uv = 0;
+      for (int c = 0; c < 3; ++c) {
+        u[c] = centers[3 * a + c] - x[c];
+        v[c] = centers[3 * b + c] - x[c];
+        uu += u[c] * u[c];
+        vv += v[c] * v[c];
+        uv += u[c] * v[c];
+      }
+      const double w = uu > 0 && vv > 0 ? -uv / std::sqrt(uu * vv) : 0.0;
+      if (!(w > 0)) continue;
+      opp_ends.push_back(a);
+      opp_ends.push_back(b);
+      w_opp.push_back(std::min(w, 1.0));
+    }
+    // Seeds: box poles, and poles outside the samples' box enlarged by the margin.
+    double lo[3], hi[3];
+    for (int c = 0; c < 3; ++c) lo[c] = hi[c] = samples.row(0)[c];
+    for (index_t s = 1; s < n; ++s)
+      for (int c = 0; c < 3; ++c) {
+        lo[c] = std::min(lo[c], samples.row(s)[c]);
+        hi[c] = std::max(hi[c], samples.row(s)[c]);
+      }
+    const double diag = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) +
+                                  (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                                  (hi[2] - lo[2]) * (hi[2] - lo[2]));
+    std::vector<char> seed(static_cast<std::size_t>(k), 0);
+    for (index_t j = 0; j < k; ++j) {
+      if (rep[j] != j) continue;
+      bool outside = poles.from_box && poles.from_box[original[j]];
+      for (int c = 0; c < 3; ++c)
+        outside = outside || centers[3 * j + c] < lo[c] - options.box_margin * diag ||
+                  centers[3 * j + c] > hi[c] + options.box_margin * diag;
+      seed[j] = outside;
+    }
+    propagate(Graph::from_edges(k, pd.ridge_points, w_same), Graph::from_edges(k, opp_ends, w_opp),
+              seed, options.deep_intersection, label, confidence);
+    // Merged duplicates take their representative's label.
+    for (index_t j = 0; j < k; ++j)
+      if (rep[j] != j) {
+        label[j] = label[rep[j]];
+        confidence[j] = confidence[rep[j]];
+      }
+    // Hidden poles still unlabeled: the opposite of their sample's other pole.
+    for (index_t s = 0; s < n; ++s)
+      for (int side = 0; side < 2; ++side) {
+        const index_t a = compact[poles.sample_poles[2 * s + side]];
+        const index_t b = compact[poles.sample_poles[2 * s + 1 - side]];
+        if (tr.vertex_map[a] < 0 && label[a] == 0 && label[b] != 0 && rep[b] != a) {
+          label[a] = static_cast<std::int8_t>(-label[b]);
+          confidence[a] = confidence[b];
+        }
+      }
+  }
+
+  PowerCrust out;
+  out.labels.assign(static_cast<std::size_t>(m), 0);
+  out.confidence.assign(static_cast<std::size_t>(m), 0.0);
+  for (index_t j = 0; j < k; ++j) {
+    out.labels[original[j]] = label[j];
+    out.confidence[original[j]] = confidence[j];
+  }
+  out.n_unlabeled = static_cast<index_t>(std::count(out.labels.begin(), out.labels.end(), 0));
+  if (!options.crust) return out;
+
+  // The crust: ridges between an inner and an outer pole (representatives:
+  // the triangulation's vertices), oriented from inner to outer.
+  const auto n_ridges = static_cast<index_t>(pd.ridge_points.size() / 2);
+  std::vector<index_t> vertex_of(static_cast<std::size_t>(tr.n_simplices()), -1);
+  for (index_t r = 0; r < n_ridges; ++r) {
+    const index_t a = pd.ridge_points[2 * r], b = pd.ridge_points[2 * r + 1];
+    if (label[a] * label[b] != -1) continue;
+    const index_t first = pd.ridge_offsets[r], last = pd.ridge_offsets[r + 1];
+    if (pd.ridge_vertices[first] < 0) {
+      ++out.n_open_faces;
+      continue;
+    }
+    const bool forward = label[a] == 1;  // the ring turns counter-clockwise about a -> b
+    for (index_t q = 0; q < last - first; ++q) {
+      const index_t cell = pd.ridge_vertices[forward ? first + q : last - 1 - q];
+      if (vertex_of[cell] < 0) {
+        vertex_of[cell] = static_cast<index_t>(out.vertices.size() / 3);
+        double x[3];
+        power_vertex(centers.data(), weights.data(), tr.simplices.data() + 4 * cell, x);
+        out.vertices.insert(out.vertices.end(), x, x + 3);
+      }
+      out.face_indices.push_back(vertex_of[cell]);
+    }
+    out.face_offsets.push_back(static_cast<index_t>(out.face_indices.size()));
+    out.face_poles.push_back(original[forward ? a : b]);
+    out.face_poles.push_back(original[forward ? b : a]);
+  }
+
+  // The power shape: simplices of the regular triangulation with inner vertices.
+  SimplicialComplex& shape = out.power_shape;
+  for (index_t j = 0; j < k; ++j)
+    if (tr.vertex_map[j] == j && label[j] == 1) shape.vertices.push_back(original[j]);
+  for (index_t r = 0; r < n_ridges; ++r) {
+    const index_t a = pd.ridge_points[2 * r], b = pd.ridge_points[2 * r + 1];
+    if (label[a] == 1 && label[b] == 1) {
+      shape.edges.push_back(original[a]);
+      shape.edges.push_back(original[b]);
+    }
+  }
+  const index_t n_cells = tr.n_simplices();
+  for (index_t s = 0; s < n_cells; ++s) {
+    const index_t* v = tr.simplices.data() + 4 * s;
+    const int inner = (label[v[0]] == 1) + (label[v[1]] == 1) + (label[v[2]] == 1) +
+                      (label[v[3]] == 1);
+    if (inner < 3) continue;
+    if (inner == 4)
+      for (int i = 0; i < 4; ++i) shape.tetrahedra.push_back(original[v[i]]);
+    for (int i = 0; i < 4; ++i) {
+      const index_t nb = tr.neighbors[4 * s + i];
+      if (label[v[i]] == 1 && inner == 3) continue;  // the facet opposite i has an outer vertex
+      if (nb >= 0 && nb < s) continue;               // counted from the other cell
+      for (int c = 1; c < 4; ++c) shape.triangles.push_back(original[v[(i + c) & 3]]);
+    }
+  }
+  return out;
+}
+
+}  // namespace shapequery

@@ -1,0 +1,252 @@
+"""The power crust (Amenta, Choi & Kolluri 2001): pole labels, the crust surface, the power shape.
+
+One regular triangulation of the poles (weights = squared polar radii) gives
+everything: the inner / outer labels by the power crust's propagation, the
+crust (the power-diagram faces between an inner and an outer pole's cell,
+oriented from inner to outer) and the power shape (the regular triangulation
+restricted to the inner poles, powercrust's ``axis.off``).
+
+Labeling. Box poles (``Poles.from_box``: stand-ins for poles at infinity) and
+poles outside the samples' bounding box enlarged by ``box_margin`` of its
+diagonal start outer with confidence 1. Labeling a pole with confidence ``c``
+passes evidence ``c * w`` to its unlabeled neighbours: to the same side over
+regular-triangulation edges whose balls intersect deeply, ``w = (r1**2 + r2**2
+- d**2) / (2 r1 r2)`` (the cosine of their angle of intersection, used when it
+exceeds ``deep_intersection``), and to the other side for the other pole of
+each of its samples, ``w = -cos`` of the angle between the two poles seen from
+the sample. The pole with the most one-sided evidence is labeled next (inner
+when its inner evidence is larger); its confidence is ``|in - out|``. Each pole
+leaves the queue once: the work is linear in the edges, whatever the noise.
+Poles no evidence reaches stay unlabeled (0).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, Optional
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from . import _core
+from ._errors import InvalidInputError
+from ._mesh import Mesh
+from ._shapes import SimplicialComplex
+from ._validate import points_array
+from .diagrams import _threads
+
+if TYPE_CHECKING:
+    from .medial import Poles
+
+__all__ = ["PoleLabels", "PowerCrust", "label_poles", "power_crust"]
+
+
+@dataclass(frozen=True)
+class PoleLabels:
+    """Inner / outer labels of the poles.
+
+    Attributes
+    ----------
+    labels : (m,) int8
+        +1 inner, -1 outer, 0 unlabeled, one per pole (``Poles.centers`` row).
+    confidence : (m,) float64
+        In [0, 1]: ``|in - out|`` of the propagation when the pole was labeled
+        (1 for the poles that start outer), 0 for unlabeled poles.
+    n_unlabeled : int
+    """
+
+    labels: np.ndarray
+    confidence: np.ndarray
+    n_unlabeled: int
+
+
+@dataclass(frozen=True)
+class PowerCrust:
+    """The power crust of a surface sample and what it was built from.
+
+    Attributes
+    ----------
+    mesh : Mesh
+        The crust: polygons over power vertices (each vertex once), counter-
+        clockwise seen from outside (normals from inner to outer). Closed where
+        the labeling is complete.
+    poles : Poles
+        The poles it used.
+    labels : (m,) int8
+        +1 inner, -1 outer, 0 unlabeled.
+    confidence : (m,) float64
+        See :class:`PoleLabels`; with ``mesh`` or ``normals``, that of
+        :func:`shapequery.medial.polar_balls`.
+    power_shape : SimplicialComplex
+        The regular triangulation of the poles restricted to the inner poles,
+        over ``poles.centers``: a simplified medial axis homotopy equivalent to
+        the solid the crust bounds (a solid torus: Euler characteristic 0).
+    face_poles : (f, 2) int64
+        The inner and the outer pole every face separates.
+    n_unlabeled : int
+    n_open_faces : int
+        Inner-outer faces left out because they are unbounded (0 for a
+        well-sampled closed surface).
+    """
+
+    mesh: Mesh
+    poles: Poles
+    labels: np.ndarray
+    confidence: np.ndarray
+    power_shape: SimplicialComplex
+    face_poles: np.ndarray
+    n_unlabeled: int
+    n_open_faces: int
+
+
+def _canonical_poles(poles: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    try:
+        centers, radii, sample_poles, from_box = (
+            poles.centers, poles.radii, poles.sample_poles, poles.from_box)
+    except AttributeError:
+        raise InvalidInputError(
+            "poles must be a Poles record (shapequery.poles), got " + type(poles).__name__
+        ) from None
+    box = np.ascontiguousarray(from_box, dtype=np.bool_).view(np.uint8)
+    return (np.ascontiguousarray(centers, dtype=np.float64),
+            np.ascontiguousarray(radii, dtype=np.float64),
+            np.ascontiguousarray(sample_poles, dtype=np.int64), box)
+
+
+def _check_options(deep_intersection: float, box_margin: float) -> tuple[float, float]:
+    deep = float(deep_intersection)
+    margin = float(box_margin)
+    if not -1.0 <= deep < 1.0:
+        raise InvalidInputError(f"deep_intersection must be in [-1, 1), got {deep_intersection!r}")
+    if not (np.isfinite(margin) and margin >= 0):
+        raise InvalidInputError(f"box_margin must be finite and >= 0, got {box_margin!r}")
+    return deep, margin
+
+
+def _poles_of(p: np.ndarray, poles: Any, threads: Optional[int]) -> Any:  # noqa: UP007
+    if poles is not None:
+        return poles
+    from .medial import poles as compute_poles
+
+    return compute_poles(p, threads=threads)
+
+
+def label_poles(
+    points: ArrayLike,
+    poles: Optional[Poles] = None,  # noqa: UP007
+    *,
+    threads: Optional[int] = None,  # noqa: UP007
+    deep_intersection: float = 0.0,
+    box_margin: float = 0.05,
+) -> PoleLabels:
+    """Inner / outer labels of the poles by the power crust's propagation.
+
+    Parameters
+    ----------
+    points : (n, 3) array_like
+        The surface samples.
+    poles : Poles, optional
+        Their poles (:func:`shapequery.poles`); computed when None.
+    threads : int, optional
+        For the regular triangulation of the poles, as for :func:`shapequery.delaunay`.
+    deep_intersection : float
+        Neighbouring poles pass evidence for the same label only when their
+        balls' angle of intersection has a cosine above this, in [-1, 1).
+    box_margin : float
+        Poles outside the samples' bounding box enlarged by this fraction of
+        its diagonal start outer.
+
+    Returns
+    -------
+    PoleLabels
+
+    Examples
+    --------
+    >>> import numpy as np, shapequery as sq
+    >>> g = np.random.default_rng(0).normal(size=(500, 3))
+    >>> s = g / np.linalg.norm(g, axis=1, keepdims=True)
+    >>> s *= 1 + 1e-3 * np.random.default_rng(1).random((500, 1))
+    >>> poles = sq.poles(s)
+    >>> lab = sq.label_poles(s, poles)
+    >>> inner = lab.labels == 1
+    >>> bool(np.all(np.linalg.norm(poles.centers[inner], axis=1) < 0.5)), lab.n_unlabeled
+    (True, 0)
+    """
+    p = points_array(points, "points")
+    deep, margin = _check_options(deep_intersection, box_margin)
+    pl = _poles_of(p, poles, threads)
+    d = _core.power_crust(p, *_canonical_poles(pl), None, _threads(threads), deep, margin, False)
+    return PoleLabels(d["labels"], d["confidence"], int(d["n_unlabeled"]))
+
+
+def power_crust(
+    points: ArrayLike,
+    *,
+    poles: Optional[Poles] = None,  # noqa: UP007
+    mesh: Any = None,
+    normals: Optional[ArrayLike] = None,  # noqa: UP007
+    threads: Optional[int] = None,  # noqa: UP007
+    deep_intersection: float = 0.0,
+    box_margin: float = 0.05,
+) -> PowerCrust:
+    """The power crust of a surface sample: a closed polygon mesh, its poles' labels, the power shape.
+
+    Parameters
+    ----------
+    points : (n, 3) array_like
+        The surface samples.
+    poles : Poles, optional
+        Their poles (:func:`shapequery.poles`); computed when None.
+    mesh : Mesh, trimesh.Trimesh or (vertices, faces), optional
+        A closed mesh the samples lie on: labels by the point-in-mesh test
+        (as :func:`shapequery.polar_balls`), no propagation.
+    normals : (n, 3) array_like, optional
+        Oriented outward normals of the samples: labels by the side of the
+        tangent plane (as :func:`shapequery.polar_balls`), no propagation.
+    threads : int, optional
+        As for :func:`shapequery.delaunay`.
+    deep_intersection, box_margin : float
+        The propagation's parameters (see :func:`label_poles`); used only
+        without ``mesh`` and ``normals``.
+
+    Returns
+    -------
+    PowerCrust
+
+    Examples
+    --------
+    >>> import numpy as np, shapequery as sq
+    >>> g = np.random.default_rng(0).normal(size=(500, 3))
+    >>> s = g / np.linalg.norm(g, axis=1, keepdims=True)
+    >>> s *= 1 + 1e-3 * np.random.default_rng(1).random((500, 1))
+    >>> pc = sq.power_crust(s)
+    >>> t = sq.topology(pc.mesh)
+    >>> t.is_closed, t.genus, pc.power_shape.euler_characteristic
+    (True, 0, 1)
+    """
+    p = points_array(points, "points")
+    deep, margin = _check_options(deep_intersection, box_margin)
+    pl = _poles_of(p, poles, threads)
+    labels: Optional[np.ndarray] = None  # noqa: UP007
+    confidence: Optional[np.ndarray] = None  # noqa: UP007
+    if mesh is not None or normals is not None:
+        from .medial import polar_balls
+
+        balls = polar_balls(p, mesh=mesh, normals=normals, poles=pl, threads=threads)
+        labels = np.ascontiguousarray(balls.labels, dtype=np.int8)
+        confidence = balls.confidence
+    d = _core.power_crust(p, *_canonical_poles(pl), labels, _threads(threads), deep, margin, True)
+    k = d["power_shape"]
+    shape = SimplicialComplex(np.asarray(pl.centers), k["vertices"], k["edges"],
+                              k["triangles"], k["tetrahedra"])
+    crust = Mesh.from_csr(d["vertices"], d["face_offsets"], d["face_indices"])
+    return PowerCrust(
+        mesh=crust,
+        poles=pl,
+        labels=d["labels"],
+        confidence=d["confidence"] if confidence is None else confidence,
+        power_shape=shape,
+        face_poles=d["face_poles"],
+        n_unlabeled=int(d["n_unlabeled"]),
+        n_open_faces=int(d["n_open_faces"]),
+    )

@@ -1,0 +1,143 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <random>
+#include <utility>
+#include <vector>
+
+#include "shapequery/error.hpp"
+#include "shapequery/power_crust.hpp"
+
+using namespace shapequery;
+
+namespace {
+
+/// n samples on the unit sphere with hand-made poles: pole 0 is the unit ball
+/// (every sample's inner pole), pole i + 1 the ball of radius 9 centred at
+/// 10 s_i (outer, tangent to the sphere at s_i). The crust is then the
+/// polytope of the tangent planes at the samples.
+struct SpherePoles {
+  std::vector<double> samples, centers, radii;
+  std::vector<index_t> sample_poles;
+  PolesView view() const {
+    PolesView v;
+    v.centers = centers.data();
+    v.radii = radii.data();
+    v.sample_poles = sample_poles.data();
+    v.n_samples = static_cast<index_t>(samples.size() / 3);
+    v.n_poles = static_cast<index_t>(radii.size());
+    return v;
+  }
+  PointsView points() const {
+    return points_view(samples.data(), static_cast<index_t>(samples.size() / 3));
+  }
+};
+
+SpherePoles sphere_poles(index_t n, unsigned seed) {
+  std::mt19937_64 g(seed);
+  std::normal_distribution<double> z;
+  SpherePoles p;
+  p.centers = {0, 0, 0};
+  p.radii = {1};
+  for (index_t i = 0; i < n; ++i) {
+    double x = z(g), y = z(g), w = z(g);
+    const double r = std::sqrt(x * x + y * y + w * w);
+    x /= r, y /= r, w /= r;
+    p.samples.insert(p.samples.end(), {x, y, w});
+    p.centers.insert(p.centers.end(), {10 * x, 10 * y, 10 * w});
+    p.radii.push_back(9);
+    p.sample_poles.insert(p.sample_poles.end(), {0, i + 1});
+  }
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("power_crust: tangent-plane polytope of a sphere sample") {
+  const SpherePoles p = sphere_poles(200, 3);
+  const PowerCrust pc = power_crust(p.points(), p.view());
+  REQUIRE(pc.labels.size() == 201);
+  CHECK(pc.labels[0] == 1);
+  for (std::size_t i = 1; i < pc.labels.size(); ++i) CHECK(pc.labels[i] == -1);
+  CHECK(pc.n_unlabeled == 0);
+  CHECK(pc.n_open_faces == 0);
+  // One face per sample (its tangent plane), each separating pole 0 from it.
+  const auto n_faces = static_cast<index_t>(pc.face_offsets.size()) - 1;
+  CHECK(n_faces == 200);
+  std::map<std::pair<index_t, index_t>, int> edges;  // directed edge -> uses
+  for (index_t f = 0; f < n_faces; ++f) {
+    CHECK(pc.face_poles[2 * f] == 0);
+    const index_t outer = pc.face_poles[2 * f + 1];
+    const double* s = p.samples.data() + 3 * (outer - 1);
+    const index_t b = pc.face_offsets[f], e = pc.face_offsets[f + 1];
+    // Vertices on the tangent plane s . x = 1, outside the unit ball.
+    for (index_t k = b; k < e; ++k) {
+      const double* v = pc.vertices.data() + 3 * pc.face_indices[k];
+      CHECK(s[0] * v[0] + s[1] * v[1] + s[2] * v[2] == Approx(1.0).epsilon(1e-9));
+      ++edges[{pc.face_indices[k], pc.face_indices[k + 1 < e ? k + 1 : b]}];
+    }
+    // Counter-clockwise seen from outside: the polygon's normal is along s.
+    const double* a = pc.vertices.data() + 3 * pc.face_indices[b];
+    double nrm[3] = {0, 0, 0};
+    for (index_t k = b + 1; k + 1 < e; ++k) {
+      const double* u = pc.vertices.data() + 3 * pc.face_indices[k];
+      const double* w = pc.vertices.data() + 3 * pc.face_indices[k + 1];
+      const double d1[3] = {u[0] - a[0], u[1] - a[1], u[2] - a[2]};
+      const double d2[3] = {w[0] - a[0], w[1] - a[1], w[2] - a[2]};
+      nrm[0] += d1[1] * d2[2] - d1[2] * d2[1];
+      nrm[1] += d1[2] * d2[0] - d1[0] * d2[2];
+      nrm[2] += d1[0] * d2[1] - d1[1] * d2[0];
+    }
+    CHECK(nrm[0] * s[0] + nrm[1] * s[1] + nrm[2] * s[2] > 0);
+  }
+  // Closed and consistently oriented: every directed edge once, its reverse once.
+  for (const auto& [edge, uses] : edges) {
+    CHECK(uses == 1);
+    CHECK(edges.count({edge.second, edge.first}) == 1);
+  }
+  // Euler characteristic of the polytope's surface: V - E + F = 2.
+  const auto n_vertices = static_cast<index_t>(pc.vertices.size() / 3);
+  CHECK(n_vertices - static_cast<index_t>(edges.size() / 2) + n_faces == 2);
+  // The power shape: the one inner pole.
+  CHECK(pc.power_shape.vertices == std::vector<index_t>{0});
+  CHECK(pc.power_shape.euler_characteristic() == 1);
+}
+
+TEST_CASE("power_crust: fixed labels, labels only") {
+  const SpherePoles p = sphere_poles(100, 4);
+  std::vector<std::int8_t> labels(101, -1);
+  labels[0] = 1;
+  labels[5] = 0;
+  PowerCrustOptions o;
+  o.labels = labels.data();
+  const PowerCrust pc = power_crust(p.points(), p.view(), o);
+  CHECK(pc.labels == labels);
+  CHECK(pc.n_unlabeled == 1);
+  CHECK(pc.confidence[5] == 0.0);
+  CHECK(pc.face_offsets.size() == 100);  // 99 faces: none for the unlabeled pole
+  o.crust = false;
+  const PowerCrust only = power_crust(p.points(), p.view(), o);
+  CHECK(only.face_offsets.size() == 1);
+  CHECK(only.power_shape.vertices.empty());
+}
+
+TEST_CASE("power_crust: bad input") {
+  SpherePoles p = sphere_poles(50, 5);
+  p.sample_poles[7] = 51;
+  CHECK_THROWS_AS(power_crust(p.points(), p.view()), InvalidInput);
+  CHECK_THROWS_WITH(power_crust(p.points(), p.view()), Catch::Contains("sample_poles[3, 1]"));
+  p.sample_poles[7] = 4;
+  p.radii[2] = -1;
+  CHECK_THROWS_WITH(power_crust(p.points(), p.view()), Catch::Contains("poles.radii[2]"));
+  p.radii[2] = 9;
+  std::vector<std::int8_t> labels(51, 2);
+  PowerCrustOptions o;
+  o.labels = labels.data();
+  CHECK_THROWS_WITH(power_crust(p.points(), p.view(), o), Catch::Contains("labels[0]"));
+  o.labels = nullptr;
+  o.deep_intersection = 1.0;
+  CHECK_THROWS_AS(power_crust(p.points(), p.view(), o), InvalidInput);
+  p.samples[0] = std::nan("");
+  CHECK_THROWS_WITH(power_crust(p.points(), p.view()), Catch::Contains("samples[0]"));
+}

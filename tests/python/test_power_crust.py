@@ -1,0 +1,270 @@
+"""Power crust: pole labels, the crust surface, the power shape.
+
+Oracles: labels against the point-in-mesh test on samples of closed meshes
+(an independent labeling), and the rule that the two poles of a sample lie on
+opposite sides; the crust is closed with the genus of the sampled surface
+(sphere 0, torus 1, double torus 2); the power shape has the Euler
+characteristic of the solid (ball 1, solid torus 0); brute force on a small
+sample for the power shape's definition (every simplex of the regular
+triangulation with inner vertices, from scipy-independent enumeration).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import shapequery as sq
+from conftest import DATA_DIR
+
+# --------------------------------------------------------------------------------------
+# samples
+
+
+def sphere_samples(n: int, seed: int = 0, noise: float = 1e-3) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    g = rng.normal(size=(n, 3))
+    s = g / np.linalg.norm(g, axis=1, keepdims=True)
+    return s * (1 + noise * rng.random((n, 1)))
+
+
+def torus_samples(n: int, big: float = 1.0, small: float = 0.35, seed: int = 0,
+                  noise: float = 1e-4) -> np.ndarray:
+    """Area-uniform samples of a torus (rejection on the tube angle)."""
+    rng = np.random.default_rng(seed)
+    out: list[np.ndarray] = []
+    count = 0
+    while count < n:
+        u, v, w = rng.random((3, 2 * n))
+        u, v = 2 * np.pi * u, 2 * np.pi * v
+        keep = w < (big + small * np.cos(v)) / (big + small)
+        u, v = u[keep], v[keep]
+        ring = big + small * np.cos(v)
+        p = np.column_stack([ring * np.cos(u), ring * np.sin(u), small * np.sin(v)])
+        out.append(p)
+        count += len(p)
+    p = np.concatenate(out)[:n]
+    return p + noise * small * rng.normal(size=p.shape)
+
+
+def mesh_samples(vertices: np.ndarray, triangles: np.ndarray, n: int, seed: int = 0) -> np.ndarray:
+    """Area-uniform samples of a triangle mesh (numpy; independent of shapequery)."""
+    rng = np.random.default_rng(seed)
+    a, b, c = (vertices[triangles[:, i]] for i in range(3))
+    area = 0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1)
+    f = rng.choice(len(triangles), size=n, p=area / area.sum())
+    r1, r2 = rng.random((2, n))
+    s = np.sqrt(r1)[:, None]
+    return (1 - s) * a[f] + s * (1 - r2[:, None]) * b[f] + s * r2[:, None] * c[f]
+
+
+def load_mesh(name: str) -> sq.Mesh:
+    path = DATA_DIR / name
+    if not path.exists():
+        pytest.skip(f"{path} not found")
+    return sq.load(path)
+
+
+def triangles_of(mesh: sq.Mesh) -> np.ndarray:
+    """The faces fanned into triangles (the test meshes' polygons are nearly planar)."""
+    offsets, indices = np.asarray(mesh.offsets), np.asarray(mesh.indices)
+    tris = [[indices[a], indices[a + k], indices[a + k + 1]]
+            for a, b in zip(offsets[:-1], offsets[1:]) for k in range(1, b - a - 1)]
+    return np.array(tris, dtype=np.int64)
+
+
+# --------------------------------------------------------------------------------------
+# labels
+
+
+def test_sphere_labels_inner_poles_near_centre():
+    s = sphere_samples(2000)
+    pc = sq.power_crust(s)
+    centers = pc.poles.centers
+    inner = pc.labels == 1
+    outer = pc.labels == -1
+    assert pc.n_unlabeled == 0
+    # Inner poles lie inside the sphere (most near its centre), outer ones outside.
+    r = np.linalg.norm(centers, axis=1)
+    assert r[inner].max() < 1 and r[outer].min() > 1
+    assert np.median(r[inner]) < 0.1
+    assert np.all((pc.confidence >= 0) & (pc.confidence <= 1))
+
+
+@pytest.mark.parametrize("name", ["libigl/bunny.off", "trimesh/torus.STL"])
+def test_labels_agree_with_point_in_mesh(name):
+    mesh = load_mesh(name)
+    s = mesh_samples(np.asarray(mesh.vertices), triangles_of(mesh), 6000, seed=3)
+    poles = sq.poles(s)
+    lab = sq.label_poles(s, poles)
+    # The oracle: inside the closed mesh (winding-number test), box poles outside.
+    oracle = np.where(sq.contains(mesh, poles.centers), 1, -1)
+    oracle[poles.from_box] = -1
+    used = np.unique(poles.sample_poles)
+    agreement = float(np.mean(lab.labels[used] == oracle[used]))
+    print(f"{name}: label agreement {agreement:.4f} over {len(used)} poles")
+    assert agreement > 0.97
+    # The two poles of (nearly) every sample get opposite labels.
+    a, b = lab.labels[poles.sample_poles[:, 0]], lab.labels[poles.sample_poles[:, 1]]
+    assert np.mean(a * b == -1) > 0.97
+
+
+def test_two_poles_of_each_sample_opposite_on_clean_torus():
+    s = torus_samples(4000)
+    poles = sq.poles(s)
+    lab = sq.label_poles(s, poles)
+    a, b = lab.labels[poles.sample_poles[:, 0]], lab.labels[poles.sample_poles[:, 1]]
+    assert np.all(a * b == -1)
+    assert lab.n_unlabeled == 0
+
+
+def test_given_labels_are_used_unchanged():
+    s = sphere_samples(800, seed=4)
+    poles = sq.poles(s)
+    fixed = np.where(np.linalg.norm(poles.centers, axis=1) < 1, 1, -1).astype(np.int8)
+    pc = sq.power_crust(s, poles=poles, mesh=sq.primitives.icosphere(4))
+    # icosphere of radius 1: the labels are the point-in-mesh ones.
+    inside = sq.contains(sq.primitives.icosphere(4), poles.centers)
+    expect = np.where(inside, 1, -1)
+    expect[poles.from_box] = -1
+    assert np.array_equal(pc.labels, expect)
+    assert np.array_equal(pc.labels == 1, fixed == 1)
+
+
+# --------------------------------------------------------------------------------------
+# the crust
+
+
+@pytest.mark.parametrize(
+    ("samples", "genus"),
+    [(lambda: sphere_samples(3000, seed=1), 0), (lambda: torus_samples(6000, seed=2), 1)],
+    ids=["sphere", "torus"],
+)
+def test_crust_closed_with_the_surface_genus(samples, genus):
+    s = samples()
+    pc = sq.power_crust(s)
+    t = sq.topology(pc.mesh)
+    assert pc.n_unlabeled == 0 and pc.n_open_faces == 0
+    assert t.is_closed and t.is_oriented and t.boundary_edges == 0
+    assert t.components == 1
+    assert t.genus == genus
+
+
+def test_crust_genus_two():
+    mesh = load_mesh("cgal/double-torus-example.off")
+    assert sq.topology(mesh).genus == 2
+    s = mesh_samples(np.asarray(mesh.vertices), triangles_of(mesh), 12000, seed=5)
+    pc = sq.power_crust(s)
+    t = sq.topology(pc.mesh)
+    assert t.is_closed and t.is_oriented
+    assert t.genus == 2
+
+
+def test_crust_oriented_outward_and_near_the_surface():
+    s = sphere_samples(3000, seed=6)
+    pc = sq.power_crust(s)
+    m = pc.mesh
+    # Outward orientation: positive enclosed volume close to the ball's.
+    volume = sq.mass_properties(m).volume
+    assert volume == pytest.approx(4 / 3 * np.pi, rel=0.02)
+    # Every crust vertex lies near the unit sphere (the crust interpolates the samples).
+    r = np.linalg.norm(m.vertices, axis=1)
+    assert np.abs(r - 1).max() < 0.05
+    # Each face separates an inner pole from an outer one, and its normal points from
+    # the inner to the outer pole.
+    inner, outer = pc.face_poles[:, 0], pc.face_poles[:, 1]
+    assert np.all(pc.labels[inner] == 1) and np.all(pc.labels[outer] == -1)
+
+
+def test_crust_error_shrinks_with_density():
+    errors = []
+    for n in (1500, 12000):
+        pc = sq.power_crust(sphere_samples(n, seed=7, noise=0.0) * 1.0)
+        r = np.linalg.norm(pc.mesh.vertices, axis=1)
+        errors.append(np.abs(r - 1).max())
+    assert errors[1] < 0.6 * errors[0]
+
+
+# --------------------------------------------------------------------------------------
+# the power shape
+
+
+def test_power_shape_euler_characteristic():
+    ball = sq.power_crust(sphere_samples(3000, seed=8)).power_shape
+    torus = sq.power_crust(torus_samples(6000, seed=9)).power_shape
+    assert ball.euler_characteristic == 1
+    assert torus.euler_characteristic == 0
+
+
+def test_power_shape_is_the_inner_subcomplex_brute_force():
+    s = sphere_samples(300, seed=10, noise=0.02)
+    pc = sq.power_crust(s)
+    poles = pc.poles
+    used = np.unique(poles.sample_poles)
+    # The same regular triangulation, independently (the public query), and its
+    # full subcomplex over the inner poles enumerated face by face.
+    t = sq.regular_triangulation(poles.centers[used], poles.radii[used] ** 2)
+    simplices = used[t.simplices]
+    inner = pc.labels == 1
+    tets = {tuple(sorted(c)) for c in simplices if inner[c].all()}
+    tris, edges = set(), set()
+    for c in simplices:
+        for skip in range(4):
+            f = tuple(sorted(np.delete(c, skip)))
+            if inner[list(f)].all():
+                tris.add(f)
+        for i in range(4):
+            for j in range(i + 1, 4):
+                e = tuple(sorted((c[i], c[j])))
+                if inner[list(e)].all():
+                    edges.add(e)
+    verts = {int(v) for c in simplices for v in c if inner[v]}
+    k = pc.power_shape
+    assert {tuple(sorted(x)) for x in k.tetrahedra.tolist()} == tets
+    assert {tuple(sorted(x)) for x in k.triangles.tolist()} == tris
+    assert {tuple(sorted(x)) for x in k.edges.tolist()} == edges
+    assert set(k.vertices.tolist()) == verts
+    assert len(k.triangles) == len(tris) and len(k.edges) == len(edges)
+    assert np.shares_memory(k.points, poles.centers) or np.array_equal(k.points, poles.centers)
+
+
+# --------------------------------------------------------------------------------------
+# robustness and bad input
+
+
+def test_noisy_input_terminates_with_an_answer():
+    rng = np.random.default_rng(11)
+    s = sphere_samples(2000, seed=11, noise=0.0) + 0.05 * rng.normal(size=(2000, 3))
+    s = np.vstack([s, rng.uniform(-1.5, 1.5, size=(200, 3))])  # outliers
+    pc = sq.power_crust(s)
+    assert pc.labels.shape == pc.poles.radii.shape
+    assert np.all(np.isin(pc.labels, (-1, 0, 1)))
+    assert np.all((pc.confidence >= 0) & (pc.confidence <= 1))
+    assert len(pc.mesh.vertices) > 0
+
+
+def test_points_exactly_on_a_sphere():
+    # Cospherical samples: a degenerate Delaunay input (every inner pole at the
+    # centre; duplicates merged in the regular triangulation). The crust stays closed.
+    s = sphere_samples(400, seed=12, noise=0.0)
+    pc = sq.power_crust(s)
+    inner = pc.labels == 1
+    assert np.linalg.norm(pc.poles.centers[inner], axis=1).max() < 1e-6
+    t = sq.topology(pc.mesh)
+    assert t.is_closed and t.genus == 0
+
+
+def test_bad_input():
+    s = sphere_samples(200)
+    poles = sq.poles(s)
+    with pytest.raises(sq.InvalidInputError, match="deep_intersection"):
+        sq.label_poles(s, poles, deep_intersection=1.5)
+    with pytest.raises(sq.InvalidInputError, match="box_margin"):
+        sq.power_crust(s, poles=poles, box_margin=-1)
+    with pytest.raises(sq.InvalidInputError, match="samples"):
+        sq.power_crust(s[:100], poles=poles)
+    with pytest.raises(sq.InvalidInputError, match="poles must be a Poles record"):
+        sq.power_crust(s, poles=object())  # type: ignore[arg-type]
+    with pytest.raises(sq.InvalidInputError, match="points"):
+        sq.power_crust(np.full((10, 3), np.nan))
+    with pytest.raises(sq.InvalidInputError, match=r"points must have shape \(n, 3\)"):
+        sq.label_poles(np.zeros((10, 2)))
