@@ -260,8 +260,12 @@ def test_bad_input():
         sq.label_poles(s, poles, deep_intersection=1.5)
     with pytest.raises(sq.InvalidInputError, match="box_margin"):
         sq.power_crust(s, poles=poles, box_margin=-1)
-    with pytest.raises(sq.InvalidInputError, match="samples"):
+    with pytest.raises(sq.InvalidInputError, match=r"sample_poles must have shape \(100, 2\)"):
         sq.power_crust(s[:100], poles=poles)
+    bad = s.copy()
+    bad[7, 1] = np.nan
+    with pytest.raises(sq.InvalidInputError, match=r"samples\[7\] is not finite"):
+        sq.label_poles(bad, poles)
     with pytest.raises(sq.InvalidInputError, match="poles must be a Poles record"):
         sq.power_crust(s, poles=object())  # type: ignore[arg-type]
     with pytest.raises(sq.InvalidInputError, match="points"):
