@@ -138,3 +138,15 @@ def test_bad_input() -> None:
         sq.sample_surface(flat, 10)
     with pytest.raises(sq.DegenerateInputError, match="0 faces"):
         sq.sample_surface(sq.Mesh(np.zeros((3, 3)), np.zeros((0, 3), np.int64)), 10)
+
+
+def test_from_four_threads() -> None:
+    from concurrent.futures import ThreadPoolExecutor
+
+    mesh = load_data_mesh("common3d/spot_quadrangulated.obj").mesh()  # quads
+    serial = sq.sample_surface(mesh, 100_000, seed=8)
+    with ThreadPoolExecutor(4) as pool:
+        results = list(pool.map(lambda _: sq.sample_surface(mesh, 100_000, seed=8), range(8)))
+    for r in results:
+        np.testing.assert_array_equal(r.points, serial.points)
+        np.testing.assert_array_equal(r.face_index, serial.face_index)
