@@ -44,6 +44,7 @@ from .diagrams import (
 from .hull import ConvexHull, convex_hull, in_convex_hull
 from .io import load
 from .mass import Centroid, MassProperties, centroid, contains, mass_properties, winding_number
+from .medial import PolarBalls, Poles, inner_balls, polar_balls, poles, voronoi_balls
 from .normals import face_areas, face_normals, vertex_normals
 from .topology import Topology, topology
 
@@ -66,6 +67,8 @@ __all__ = [
     "NotClosedError",
     "NotSupportedError",
     "OrientedBox",
+    "PolarBalls",
+    "Poles",
     "PowerDiagram",
     "ShapeQueryError",
     "SimplicialComplex",
@@ -84,11 +87,14 @@ __all__ = [
     "face_normals",
     "gaussian_curvature",
     "in_convex_hull",
+    "inner_balls",
     "load",
     "mass_properties",
     "minimal_enclosing_ball",
     "minimal_enclosing_circle",
     "oriented_bounding_box",
+    "polar_balls",
+    "poles",
     "power_diagram",
     "primitives",
     "regular_triangulation",
@@ -96,5 +102,6 @@ __all__ = [
     "vertex_areas",
     "vertex_normals",
     "voronoi",
+    "voronoi_balls",
     "winding_number",
 ]

@@ -21,6 +21,7 @@ add_executable(shapequery_tests
   test_oriented_bounding_box.cpp
   test_bounding_cylinder.cpp
   test_delaunay.cpp
-  test_voronoi.cpp)
+  test_voronoi.cpp
+  test_poles.cpp)
 target_link_libraries(shapequery_tests PRIVATE shapequery::shapequery Catch2::Catch2)
 catch_discover_tests(shapequery_tests)

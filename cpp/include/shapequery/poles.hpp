@@ -44,4 +44,30 @@ inline PolesView view(const Poles& p) {
                    p.from_box.data(), p.n_samples, p.n_poles()};
 }
 
+
+struct PolesOptions {
+  /// Worker threads, as DelaunayOptions::threads: 0 = one per core (honours
+  /// SHAPEQUERY_NUM_THREADS; sequential insertion below 100000 samples),
+  /// 1 = sequential, k = CGAL's parallel (TBB) insertion with k threads.
+  int threads = 0;
+  /// Half-side of the enclosing cube, in units of the diagonal of the
+  /// samples' bounding box (the cube is centred on that box). Its 8 corners
+  /// join the triangulation so that every sample's Voronoi cell is bounded;
+  /// the poles of cells with a corner stand in for poles at infinity.
+  /// Precondition: >= 1.
+  double box_scale = 2.0;
+};
+
+/// The poles of a surface sample by the Amenta-Bern rule (Amenta & Kolluri,
+/// section 3): the 3-D Delaunay triangulation of the samples plus the 8
+/// corners of an enclosing cube (see PolesOptions::box_scale), then one pass
+/// over its cells computing every circumcentre once and one more reading them.
+/// First pole of s: the farthest vertex of its Voronoi cell; second pole: the
+/// farthest Voronoi vertex v of its cell with (v - s).(p1 - s) < 0.
+/// Only Voronoi vertices that are a pole of some sample are stored.
+/// @throws InvalidInput for fewer than 5 samples, a non-finite coordinate, an
+///         exact duplicate (naming both indices), or box_scale < 1
+/// @throws DegenerateInput when the samples do not span space (names the rank)
+SHAPEQUERY_EXPORT Poles poles(const PointsView& samples, const PolesOptions& options = {});
+
 }  // namespace shapequery
