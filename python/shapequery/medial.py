@@ -135,8 +135,9 @@ def poles(points: ArrayLike, *, threads: Optional[int] = None,  # noqa: UP007
     >>> g = np.random.default_rng(0).normal(size=(2000, 3))
     >>> s = g / np.linalg.norm(g, axis=1, keepdims=True)   # the unit sphere
     >>> p = sq.poles(s)
-    >>> inner = p.second                                    # the outer poles come first here
-    >>> bool(np.abs(p.second_radius - 1).max() < 0.05), bool(p.from_box[p.sample_poles[:, 0]].all())
+    >>> # a convex surface: every first pole stands in for infinity, every second
+    >>> # pole is (up to rounding) the centre, at distance 1
+    >>> bool(p.from_box[p.sample_poles[:, 0]].all()), bool(np.abs(p.second_radius - 1).max() < 1e-6)
     (True, True)
     """
     p = points_array(points, "points")
@@ -238,8 +239,9 @@ def polar_balls(
     Three ways to tell inside from outside:
 
     * ``mesh`` (a closed mesh the samples lie on): a pole is inner iff the
-      mesh contains it (:func:`contains`); poles from the box are outer.
-      Confidence 1.
+      mesh contains it (:func:`contains`, exact ray parity; a mesh with
+      boundary edges raises :class:`NotClosedError`); poles from the box are
+      outer. Confidence 1.
     * ``normals`` (oriented outward, one per sample): the pole ``c`` of a
       sample ``s`` votes inner with weight ``-cos`` of the angle between
       ``c - s`` and the normal ``n_s`` (inner iff ``(c - s) . n_s < 0``); a pole
@@ -279,7 +281,7 @@ def polar_balls(
     pl = _check_poles(p, poles) if poles is not None else _poles(p, threads=threads)
     method: LabelMethod
     if mesh is not None:
-        inside = contains(mesh, pl.centers) & ~pl.from_box
+        inside = contains(mesh, pl.centers, method="parity") & ~pl.from_box
         labels = np.where(inside, 1, -1).astype(np.int8)
         confidence = np.ones(len(pl))
         method = "mesh"
@@ -332,7 +334,7 @@ def voronoi_balls(points: ArrayLike, mesh: Any) -> Balls:
     points : (n, 3) array_like
         Samples of the mesh's surface.
     mesh : Mesh, trimesh.Trimesh or (vertices, faces)
-        A closed mesh.
+        A closed mesh (else :class:`NotClosedError`).
 
     Returns
     -------
@@ -352,5 +354,5 @@ def voronoi_balls(points: ArrayLike, mesh: Any) -> Balls:
     t = v.triangulation
     centers = np.ascontiguousarray(v.vertices)
     radii = np.linalg.norm(centers - p[t.simplices[:, 0]], axis=1)
-    keep = contains(mesh, centers)
+    keep = contains(mesh, centers, method="parity")
     return Balls(centers[keep], radii[keep])
