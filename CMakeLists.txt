@@ -75,6 +75,7 @@ set(SHAPEQUERY_SOURCES
   cpp/src/power_diagram.cpp
   cpp/src/sample_surface.cpp
   cpp/src/power_crust.cpp
+  cpp/src/poles.cpp
 )
 
 add_library(shapequery ${SHAPEQUERY_SOURCES})
@@ -195,7 +196,8 @@ if(SHAPEQUERY_BUILD_PYTHON)
     cpp/bindings/bind_voronoi.cpp
     cpp/bindings/bind_power_diagram.cpp
     cpp/bindings/bind_sample_surface.cpp
-    cpp/bindings/bind_power_crust.cpp)
+    cpp/bindings/bind_power_crust.cpp
+    cpp/bindings/bind_poles.cpp)
   target_link_libraries(_core PRIVATE shapequery)
   target_compile_definitions(_core PRIVATE SHAPEQUERY_VERSION="${PROJECT_VERSION}")
     # Under scikit-build-core the install prefix is the package directory itself.

@@ -28,6 +28,7 @@ void bind_voronoi(py::module_& m);
 void bind_power_diagram(py::module_& m);
 void bind_sample_surface(py::module_& m);
 void bind_power_crust(py::module_& m);
+void bind_poles(py::module_& m);
 }  // namespace shapequery::bindings
 
 PYBIND11_MODULE(_core, m, py::mod_gil_not_used()) {
@@ -58,4 +59,5 @@ PYBIND11_MODULE(_core, m, py::mod_gil_not_used()) {
   bind_power_diagram(m);
   bind_sample_surface(m);
   bind_power_crust(m);
+  bind_poles(m);
 }

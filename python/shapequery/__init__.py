@@ -45,6 +45,7 @@ from .diagrams import (
 from .hull import ConvexHull, convex_hull, in_convex_hull
 from .io import load, save, save_balls, save_complex
 from .mass import Centroid, MassProperties, centroid, contains, mass_properties, winding_number
+from .medial import PolarBalls, Poles, inner_balls, polar_balls, poles, voronoi_balls
 from .normals import face_areas, face_normals, vertex_normals
 from .pipeline import MedialAxis, medial_axis
 from .sampling import SurfaceSamples, sample_surface
@@ -72,6 +73,8 @@ __all__ = [
     "OrientedBox",
     "PoleLabels",
     "PowerCrust",
+    "PolarBalls",
+    "Poles",
     "PowerDiagram",
     "ShapeQueryError",
     "SurfaceSamples",
@@ -92,6 +95,7 @@ __all__ = [
     "gaussian_curvature",
     "in_convex_hull",
     "label_poles",
+    "inner_balls",
     "load",
     "mass_properties",
     "medial_axis",
@@ -99,6 +103,8 @@ __all__ = [
     "minimal_enclosing_circle",
     "oriented_bounding_box",
     "power_crust",
+    "polar_balls",
+    "poles",
     "power_diagram",
     "primitives",
     "regular_triangulation",
@@ -110,5 +116,6 @@ __all__ = [
     "vertex_areas",
     "vertex_normals",
     "voronoi",
+    "voronoi_balls",
     "winding_number",
 ]

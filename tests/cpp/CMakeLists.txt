@@ -23,6 +23,7 @@ add_executable(shapequery_tests
   test_delaunay.cpp
   test_voronoi.cpp
   test_sample_surface.cpp
-  test_power_crust.cpp)
+  test_power_crust.cpp
+  test_poles.cpp)
 target_link_libraries(shapequery_tests PRIVATE shapequery::shapequery Catch2::Catch2)
 catch_discover_tests(shapequery_tests)
