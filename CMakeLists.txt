@@ -73,6 +73,9 @@ set(SHAPEQUERY_SOURCES
   cpp/src/regular_triangulation.cpp
   cpp/src/voronoi.cpp
   cpp/src/power_diagram.cpp
+  cpp/src/union_volume.cpp
+  cpp/src/union_distance.cpp
+  cpp/src/dual_shape.cpp
 )
 
 add_library(shapequery ${SHAPEQUERY_SOURCES})
@@ -191,7 +194,10 @@ if(SHAPEQUERY_BUILD_PYTHON)
     cpp/bindings/bind_delaunay.cpp
     cpp/bindings/bind_regular_triangulation.cpp
     cpp/bindings/bind_voronoi.cpp
-    cpp/bindings/bind_power_diagram.cpp)
+    cpp/bindings/bind_power_diagram.cpp
+    cpp/bindings/bind_union_volume.cpp
+    cpp/bindings/bind_union_distance.cpp
+    cpp/bindings/bind_dual_shape.cpp)
   target_link_libraries(_core PRIVATE shapequery)
   target_compile_definitions(_core PRIVATE SHAPEQUERY_VERSION="${PROJECT_VERSION}")
     # Under scikit-build-core the install prefix is the package directory itself.

@@ -26,6 +26,9 @@ void bind_delaunay(py::module_& m);
 void bind_regular_triangulation(py::module_& m);
 void bind_voronoi(py::module_& m);
 void bind_power_diagram(py::module_& m);
+void bind_union_volume(py::module_& m);
+void bind_union_distance(py::module_& m);
+void bind_dual_shape(py::module_& m);
 }  // namespace shapequery::bindings
 
 PYBIND11_MODULE(_core, m, py::mod_gil_not_used()) {
@@ -54,4 +57,7 @@ PYBIND11_MODULE(_core, m, py::mod_gil_not_used()) {
   bind_regular_triangulation(m);
   bind_voronoi(m);
   bind_power_diagram(m);
+  bind_union_volume(m);
+  bind_union_distance(m);
+  bind_dual_shape(m);
 }

@@ -46,6 +46,14 @@ from .io import load
 from .mass import Centroid, MassProperties, centroid, contains, mass_properties, winding_number
 from .normals import face_areas, face_normals, vertex_normals
 from .topology import Topology, topology
+from .union import (
+    UnionBoundaryDistance,
+    UnionVolume,
+    dual_shape,
+    union_boundary_distance,
+    union_distance,
+    union_volume,
+)
 
 __version__: str = _core.__version__
 
@@ -71,6 +79,8 @@ __all__ = [
     "SimplicialComplex",
     "Topology",
     "Triangulation",
+    "UnionBoundaryDistance",
+    "UnionVolume",
     "aabb",
     "angle_deficits",
     "as_mesh",
@@ -80,6 +90,7 @@ __all__ = [
     "contains",
     "convex_hull",
     "delaunay",
+    "dual_shape",
     "face_areas",
     "face_normals",
     "gaussian_curvature",
@@ -93,6 +104,9 @@ __all__ = [
     "primitives",
     "regular_triangulation",
     "topology",
+    "union_boundary_distance",
+    "union_distance",
+    "union_volume",
     "vertex_areas",
     "vertex_normals",
     "voronoi",

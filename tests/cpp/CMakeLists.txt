@@ -21,6 +21,9 @@ add_executable(shapequery_tests
   test_oriented_bounding_box.cpp
   test_bounding_cylinder.cpp
   test_delaunay.cpp
-  test_voronoi.cpp)
+  test_voronoi.cpp
+  test_union_volume.cpp
+  test_union_distance.cpp
+  test_dual_shape.cpp)
 target_link_libraries(shapequery_tests PRIVATE shapequery::shapequery Catch2::Catch2)
 catch_discover_tests(shapequery_tests)

@@ -1,0 +1,24 @@
+// The dual shape (Edelsbrunner's dual complex) of a union of balls.
+#pragma once
+
+#include "shapequery/export.hpp"
+#include "shapequery/points.hpp"
+#include "shapequery/simplicial_complex.hpp"
+#include "shapequery/types.hpp"
+
+namespace shapequery {
+
+/// The dual complex of the union of the balls (centers[i], radii[i]): the
+/// nerve of the balls cut by their power cells, homotopy equivalent to the
+/// union. It is the weighted alpha shape at alpha = 0: CGAL's
+/// Fixed_alpha_shape_3 over Regular_triangulation_3 (weights radii^2, exact
+/// predicates); every simplex classified INTERIOR, REGULAR or SINGULAR is
+/// kept. Indices are into `centers` (identical balls: the first of them;
+/// hidden balls are in no simplex). Simplices list their vertices ascending,
+/// and each list is sorted.
+/// @throws InvalidInput for bad balls (see check_balls)
+/// @throws DegenerateInput when the centres do not span 3-D (fewer than 4
+///         distinct balls, or coplanar centres)
+SHAPEQUERY_EXPORT SimplicialComplex dual_shape(const PointsView& centers, const double* radii);
+
+}  // namespace shapequery

@@ -1,0 +1,56 @@
+// Distances between a union of balls and points: the signed distance of
+// points to the union's boundary, and how far the union's boundary strays from
+// a sample (a one-sided Hausdorff distance).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "shapequery/export.hpp"
+#include "shapequery/points.hpp"
+#include "shapequery/types.hpp"
+
+namespace shapequery {
+
+/// Signed distance from each point to the boundary of the union of the balls,
+/// positive outside. Outside the union it is exact: min_i(|x - c_i| - r_i).
+/// Inside it is exact as well: the nearest boundary point lies on one sphere,
+/// on the circle where two spheres meet, or at a point where three meet; all
+/// such candidates within reach that are inside no other ball are examined.
+/// A ball tree over the balls keeps each query near O(log n) for unions whose
+/// balls overlap boundedly. Parallel over the points.
+/// @throws InvalidInput for bad balls (see check_balls) or non-finite points
+SHAPEQUERY_EXPORT std::vector<double> union_distance(const PointsView& centers,
+                                                     const double* radii,
+                                                     const PointsView& points);
+
+struct UnionBoundaryDistanceOptions {
+  /// Points drawn uniformly on every sphere (>= 1); those inside another ball
+  /// are dropped, the rest lie on the union's boundary.
+  index_t per_ball = 64;
+  /// Seed of the mt19937_64 generator (same seed, same points).
+  std::uint64_t seed = 0;
+};
+
+struct UnionBoundaryDistance {
+  /// max and mean over the boundary points of the distance to the nearest sample
+  /// (0 and 0 when no boundary point was drawn).
+  double max = 0;
+  double mean = 0;
+  /// The boundary points (k x 3), the ball each lies on, and its distance to
+  /// the nearest sample.
+  Matrix<double, 3> points;
+  std::vector<index_t> ball;
+  std::vector<double> distances;
+};
+
+/// Hausdorff-style distance from the boundary of the union of the balls to the
+/// samples: points drawn on the spheres, kept where they are inside no other
+/// ball (on the union's boundary), each measured to its nearest sample (a
+/// tree over the samples).
+/// @throws InvalidInput for bad balls or samples, or per_ball < 1
+SHAPEQUERY_EXPORT UnionBoundaryDistance union_boundary_distance(
+    const PointsView& centers, const double* radii, const PointsView& samples,
+    const UnionBoundaryDistanceOptions& options = {});
+
+}  // namespace shapequery

@@ -1,0 +1,234 @@
+#include "shapequery/union_distance.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+
+#include "detail/ball_tree.hpp"
+#include "detail/convex_clip.hpp"
+#include "detail/parallel.hpp"
+#include "shapequery/error.hpp"
+#include "shapequery/union_volume.hpp"
+
+namespace shapequery {
+
+namespace {
+
+using detail::V3;
+
+V3 row(const PointsView& p, index_t i) {
+  const double* r = p.row(i);
+  return {r[0], r[1], r[2]};
+}
+
+double norm(const V3& a) { return std::sqrt(detail::dot(a, a)); }
+
+/// Any unit vector perpendicular to u (unit).
+V3 perpendicular(const V3& u) {
+  const V3 axis = std::abs(u[0]) < 0.9 ? V3{1, 0, 0} : V3{0, 1, 0};
+  const V3 p = detail::cross(u, axis);
+  return detail::scale(p, 1 / norm(p));
+}
+
+/// The union's balls, a tree over them and the tolerance below which a point
+/// counts as on a sphere rather than strictly inside its ball.
+struct Union {
+  const PointsView& centers;
+  const double* radii;
+  detail::BallTree tree;
+  double tol;
+
+  Union(const PointsView& c, const double* r) : centers(c), radii(r), tree(c, r) {
+    double scale = 0;
+    for (index_t i = 0; i < c.n; ++i) {
+      scale = std::max(scale, r[i]);
+      for (int d = 0; d < 3; ++d) scale = std::max(scale, std::abs(c.row(i)[d]));
+    }
+    tol = 1e-10 * scale;
+  }
+
+  /// True when p is strictly inside no ball other than a, b, c.
+  bool on_boundary(const V3& p, index_t a, index_t b = -1, index_t c = -1) const {
+    return tree.visit_range(p.data(), -std::numeric_limits<double>::infinity(), -tol,
+                            [&](index_t l, double) { return l == a || l == b || l == c; });
+  }
+
+  /// Exact distance from x (inside the union, deepest ball depth `depth` > 0)
+  /// to the union's boundary; `near` and `circles` are scratch.
+  double inside_distance(const V3& x, double depth, std::vector<std::pair<index_t, double>>& near,
+                         std::vector<std::array<double, 3>>& circles) const {
+    double reach = 2 * depth;
+    for (;;) {
+      near.clear();
+      tree.visit_range(x.data(), -reach, reach, [&](index_t i, double g) {
+        near.emplace_back(i, std::abs(g));
+        return true;
+      });
+      std::sort(near.begin(), near.end(),
+                [](const auto& p, const auto& q) { return p.second < q.second; });
+      double best = std::numeric_limits<double>::infinity();
+      // Spheres: the point of sphere i nearest to x.
+      for (const auto& [i, g] : near) {
+        if (g >= best) break;
+        const V3 c = row(centers, i);
+        const V3 v = detail::sub(x, c);
+        const double len = norm(v);
+        const V3 u = len > 0 ? detail::scale(v, 1 / len) : V3{1, 0, 0};
+        if (on_boundary(detail::add(c, detail::scale(u, radii[i])), i)) best = g;
+      }
+      // Circles where two spheres meet: the point nearest to x; then, nearest
+      // circles first, the points where a third sphere crosses one (no nearer
+      // than its circle's nearest point).
+      const std::size_t k = near.size();
+      circles.clear();
+      for (std::size_t a = 0; a < k && near[a].second < best; ++a)
+        for (std::size_t b = a + 1; b < k && near[b].second < best; ++b) {
+          const index_t i = near[a].first, j = near[b].first;
+          const V3 ci = row(centers, i), cj = row(centers, j);
+          const V3 d = detail::sub(cj, ci);
+          const double dist = norm(d);
+          const double ri = radii[i], rj = radii[j];
+          if (!(dist > std::abs(ri - rj) && dist < ri + rj)) continue;
+          const V3 u = detail::scale(d, 1 / dist);
+          const double along = (dist * dist + ri * ri - rj * rj) / (2 * dist);
+          const double rho = std::sqrt(std::max(0.0, ri * ri - along * along));
+          const V3 m = detail::add(ci, detail::scale(u, along));
+          V3 w = detail::sub(x, m);
+          w = detail::sub(w, detail::scale(u, detail::dot(w, u)));
+          const double wl = norm(w);
+          const V3 dir = wl > 0 ? detail::scale(w, 1 / wl) : perpendicular(u);
+          const V3 p = detail::add(m, detail::scale(dir, rho));
+          const double pd = norm(detail::sub(p, x));
+          if (pd >= best) continue;
+          if (on_boundary(p, i, j)) best = pd;
+          else circles.push_back({pd, static_cast<double>(a), static_cast<double>(b)});
+        }
+      std::sort(circles.begin(), circles.end());
+      for (const auto& circle : circles) {
+        if (circle[0] >= best) break;
+        const auto a = static_cast<std::size_t>(circle[1]), b = static_cast<std::size_t>(circle[2]);
+        const index_t i = near[a].first, j = near[b].first;
+        const V3 ci = row(centers, i);
+        const V3 d = detail::sub(row(centers, j), ci);
+        const double ri = radii[i], rj = radii[j];
+        for (std::size_t e = 0; e < k && near[e].second < best; ++e) {
+          if (e == a || e == b) continue;
+          const index_t l = near[e].first;
+          const V3 db = detail::sub(row(centers, l), ci);
+          const double rl = radii[l];
+          const V3 nrm = detail::cross(d, db);
+          const double nn = detail::dot(nrm, nrm);
+          if (!(nn > 0)) continue;
+          // y = alpha d + beta db with 2 d.y = |d|^2 + ri^2 - rj^2, 2 db.y = |db|^2 + ri^2 - rl^2.
+          const double g11 = detail::dot(d, d), g12 = detail::dot(d, db), g22 = detail::dot(db, db);
+          const double e1 = 0.5 * (g11 + ri * ri - rj * rj);
+          const double e2 = 0.5 * (g22 + ri * ri - rl * rl);
+          const double det = g11 * g22 - g12 * g12;
+          if (!(det > 0)) continue;
+          const double alpha = (e1 * g22 - e2 * g12) / det, beta = (e2 * g11 - e1 * g12) / det;
+          const V3 y0 = detail::add(detail::scale(d, alpha), detail::scale(db, beta));
+          const double t2 = (ri * ri - detail::dot(y0, y0)) / nn;
+          if (t2 < 0) continue;
+          const double t = std::sqrt(t2);
+          for (double sign : {-1.0, 1.0}) {
+            const V3 q = detail::add(ci, detail::add(y0, detail::scale(nrm, sign * t)));
+            const double qd = norm(detail::sub(q, x));
+            if (qd < best && on_boundary(q, i, j, l)) best = qd;
+          }
+        }
+      }
+      if (best <= reach) return best;
+      if (k == static_cast<std::size_t>(centers.n)) return std::isfinite(best) ? best : depth;
+      reach *= 2;
+    }
+  }
+};
+
+}  // namespace
+
+std::vector<double> union_distance(const PointsView& centers, const double* radii,
+                                   const PointsView& points) {
+  check_balls(centers, radii);
+  check_points(points, "points");
+  if (points.dim != 3)
+    throw InvalidInput("points must have 3 columns, got " + std::to_string(points.dim));
+  std::vector<double> out(static_cast<std::size_t>(points.n),
+                          std::numeric_limits<double>::infinity());
+  if (centers.n == 0) return out;
+  const Union u(centers, radii);
+  detail::parallel_for(points.n, detail::worker_count(points.n, 1024),
+                       [&](int, index_t begin, index_t end) {
+                         std::vector<std::pair<index_t, double>> near;
+                         std::vector<std::array<double, 3>> circles;
+                         for (index_t q = begin; q < end; ++q) {
+                           const V3 x = row(points, q);
+                           const double g = u.tree.nearest(x.data()).second;
+                           out[q] = g >= 0 ? g : -u.inside_distance(x, -g, near, circles);
+                         }
+                       });
+  return out;
+}
+
+UnionBoundaryDistance union_boundary_distance(const PointsView& centers, const double* radii,
+                                              const PointsView& samples,
+                                              const UnionBoundaryDistanceOptions& options) {
+  check_balls(centers, radii);
+  check_points(samples, "samples", 1);
+  if (samples.dim != 3)
+    throw InvalidInput("samples must have 3 columns, got " + std::to_string(samples.dim));
+  if (options.per_ball < 1)
+    throw InvalidInput("per_ball must be >= 1, got " + std::to_string(options.per_ball));
+  const index_t n = centers.n, per = options.per_ball;
+  // Directions first, sequentially (the points do not depend on the threads).
+  std::vector<double> dirs(static_cast<std::size_t>(3 * n * per));
+  std::mt19937_64 rng(options.seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (std::size_t k = 0; k < dirs.size(); k += 3) {
+    double len = 0;
+    while (!(len > 1e-12)) {
+      for (int d = 0; d < 3; ++d) dirs[k + d] = normal(rng);
+      len = std::sqrt(dirs[k] * dirs[k] + dirs[k + 1] * dirs[k + 1] + dirs[k + 2] * dirs[k + 2]);
+    }
+    for (int d = 0; d < 3; ++d) dirs[k + d] /= len;
+  }
+  const Union u(centers, radii);
+  const detail::BallTree sample_tree(samples, nullptr);
+  const index_t total = n * per;
+  std::vector<double> dist(static_cast<std::size_t>(total), -1.0);
+  detail::parallel_for(total, detail::worker_count(total, 4096), [&](int, index_t begin, index_t end) {
+    for (index_t k = begin; k < end; ++k) {
+      const index_t i = k / per;
+      const double* c = centers.row(i);
+      const V3 p{c[0] + radii[i] * dirs[3 * k], c[1] + radii[i] * dirs[3 * k + 1],
+                 c[2] + radii[i] * dirs[3 * k + 2]};
+      if (u.on_boundary(p, i)) dist[k] = sample_tree.nearest(p.data()).second;
+    }
+  });
+  UnionBoundaryDistance out;
+  double sum = 0;
+  index_t kept = 0;
+  for (index_t k = 0; k < total; ++k)
+    if (dist[k] >= 0) ++kept;
+  out.points = Matrix<double, 3>(kept);
+  out.ball.reserve(static_cast<std::size_t>(kept));
+  out.distances.reserve(static_cast<std::size_t>(kept));
+  index_t w = 0;
+  for (index_t k = 0; k < total; ++k) {
+    if (dist[k] < 0) continue;
+    const index_t i = k / per;
+    const double* c = centers.row(i);
+    for (int d = 0; d < 3; ++d) out.points(w, d) = c[d] + radii[i] * dirs[3 * k + d];
+    out.ball.push_back(i);
+    out.distances.push_back(dist[k]);
+    out.max = std::max(out.max, dist[k]);
+    sum += dist[k];
+    ++w;
+  }
+  out.mean = kept ? sum / static_cast<double>(kept) : 0.0;
+  return out;
+}
+
+}  // namespace shapequery

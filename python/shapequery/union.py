@@ -1,0 +1,288 @@
+"""Unions of balls: exact volume, distances to the boundary, the dual shape.
+
+A union of balls is given by its centres ``(k, 3)`` and radii ``(k,)`` (any
+finite radii >= 0; identical balls count once). The power diagram of the balls
+(weights = squared radii) splits the union into convex pieces, one per ball:
+the ball cut by its power cell (Amenta & Kolluri, "Accurate and Efficient
+Unions of Balls", section 2). The exact volume sums those pieces; the dual
+shape is their nerve, which is homotopy equivalent to the union (so its Euler
+characteristic is the union's).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Literal, Optional
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from . import _core
+from ._errors import InvalidInputError
+from ._shapes import SimplicialComplex
+from ._validate import choice, float_array, points_array
+from .diagrams import _threads
+
+__all__ = [
+    "UnionBoundaryDistance",
+    "UnionVolume",
+    "dual_shape",
+    "union_boundary_distance",
+    "union_distance",
+    "union_volume",
+]
+
+VolumeMethod = Literal["exact", "monte_carlo"]
+_METHOD = {"exact": 0, "monte_carlo": 1}
+
+
+def _balls(centers: ArrayLike, radii: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+    c = points_array(centers, "centers")
+    r = float_array(radii, "radii", columns=None)
+    if r.shape != (c.shape[0],):
+        raise InvalidInputError(f"radii must have shape ({c.shape[0]},), got {tuple(r.shape)}")
+    return c, r
+
+
+def _count(value: Any, name: str, minimum: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < minimum:
+        raise InvalidInputError(f"{name} must be an integer >= {minimum}, got {value!r}")
+    return int(value)
+
+
+def _seed(value: Any) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not (
+        0 <= value < 2**64
+    ):
+        raise InvalidInputError(f"seed must be an integer in [0, 2**64), got {value!r}")
+    return int(value)
+
+
+@dataclass(frozen=True)
+class UnionVolume:
+    """The volume of a union of balls.
+
+    Attributes
+    ----------
+    volume : float
+    standard_error : float
+        One-sigma error of ``volume``: 0 for the exact method.
+    ball_volumes : (k,) float64 or None
+        Exact method: the volume of each ball cut by its power cell (these
+        pieces tile the union; 0 for hidden balls and repeated identical
+        balls). None for Monte Carlo.
+    method : {"exact", "monte_carlo"}
+    """
+
+    volume: float
+    standard_error: float
+    ball_volumes: Optional[np.ndarray]  # noqa: UP007 (evaluated on 3.9)
+    method: str
+
+
+def union_volume(
+    centers: ArrayLike,
+    radii: ArrayLike,
+    *,
+    method: VolumeMethod = "exact",
+    samples: int = 1_000_000,
+    seed: int = 0,
+    threads: Optional[int] = None,  # noqa: UP007
+) -> UnionVolume:
+    """Volume of the union of balls.
+
+    Parameters
+    ----------
+    centers : (k, 3) array_like
+    radii : (k,) array_like
+        Finite, >= 0.
+    method : {"exact", "monte_carlo"}
+        ``"exact"``: the regular triangulation of the centres weighted by
+        ``radii**2`` gives every ball's power cell; each ball is cut by the
+        power planes of its neighbours that cross it, and the volume of the cut
+        ball is integrated in closed form face by face (divergence theorem
+        about the centre). Error: rounding only. Centres that do not span 3-D
+        (fewer than 4, coplanar) use the pairs of intersecting balls instead.
+        ``"monte_carlo"``: ``samples`` points, each drawn uniformly in a ball
+        chosen with probability proportional to its volume and weighted by
+        1 / (number of balls containing it), an unbiased estimate with a
+        one-sigma ``standard_error``.
+    samples : int
+        Monte Carlo only: number of points (>= 2).
+    seed : int
+        Monte Carlo only: seed of the generator (same seed, same estimate).
+    threads : int, optional
+        Exact only: threads of the regular triangulation, as for
+        :func:`shapequery.delaunay`.
+
+    Returns
+    -------
+    UnionVolume
+
+    Examples
+    --------
+    Two unit balls at distance 1: two balls less the lens, ``27 pi / 12``.
+
+    >>> import numpy as np, shapequery as sq
+    >>> u = sq.union_volume([[0, 0, 0], [1, 0, 0]], [1, 1])
+    >>> round(u.volume, 6), round(27 * np.pi / 12, 6)
+    (7.068583, 7.068583)
+    >>> mc = sq.union_volume([[0, 0, 0], [1, 0, 0]], [1, 1], method="monte_carlo", samples=100000)
+    >>> abs(mc.volume - u.volume) < 4 * mc.standard_error
+    True
+    """
+    m = choice(method, "method", _METHOD)
+    c, r = _balls(centers, radii)
+    n_samples = _count(samples, "samples", 2)
+    volume, error, per_ball = _core.union_volume(
+        c, r, m, n_samples, _seed(seed), _threads(threads)
+    )
+    return UnionVolume(
+        volume=float(volume),
+        standard_error=float(error),
+        ball_volumes=per_ball if method == "exact" else None,
+        method=str(method),
+    )
+
+
+def union_distance(centers: ArrayLike, radii: ArrayLike, points: ArrayLike) -> np.ndarray:
+    """Signed distance from points to the boundary of a union of balls.
+
+    Parameters
+    ----------
+    centers : (k, 3) array_like
+    radii : (k,) array_like
+    points : (q, 3) array_like
+
+    Returns
+    -------
+    (q,) float64
+        Positive outside the union, negative inside, 0 on the boundary; +inf
+        for every point when there are no balls. Exact on both sides: outside
+        it is ``min_i(|x - c_i| - r_i)``; inside, the nearest boundary point is
+        the nearest point of one sphere, of the circle where two spheres meet,
+        or a point where three meet, and every such candidate within reach
+        that is inside no other ball is examined (a ball tree finds them). Cost
+        per point grows with the number of balls whose spheres pass within the
+        answer's distance of it (cubically, for the triple points).
+
+    Examples
+    --------
+    >>> import numpy as np, shapequery as sq
+    >>> d = sq.union_distance([[0, 0, 0], [1, 0, 0]], [1, 1], [[3, 0, 0], [0.5, 0, 0]])
+    >>> np.round(d, 6)   # outside by 1; the middle is sqrt(3)/2 from the crease circle
+    array([ 1.      , -0.866025])
+    """
+    c, r = _balls(centers, radii)
+    p = points_array(points, "points")
+    return _core.union_distance(c, r, p)
+
+
+@dataclass(frozen=True)
+class UnionBoundaryDistance:
+    """How far the boundary of a union of balls strays from a sample.
+
+    Attributes
+    ----------
+    max, mean : float
+        Over the boundary points, the distance to the nearest sample (0 when
+        there is no boundary point).
+    points : (m, 3) float64
+        The points drawn on the spheres that lie on the union's boundary
+        (inside no other ball).
+    ball : (m,) int64
+        The ball each point lies on.
+    distances : (m,) float64
+        Each point's distance to its nearest sample.
+    """
+
+    max: float
+    mean: float
+    points: np.ndarray
+    ball: np.ndarray
+    distances: np.ndarray
+
+
+def union_boundary_distance(
+    centers: ArrayLike,
+    radii: ArrayLike,
+    samples: ArrayLike,
+    *,
+    per_ball: int = 64,
+    seed: int = 0,
+) -> UnionBoundaryDistance:
+    """Hausdorff-style distance from the boundary of a union of balls to samples.
+
+    ``per_ball`` points are drawn uniformly on every sphere; those inside no
+    other ball lie on the union's boundary, and each is measured to its nearest
+    sample (a tree over the samples). With the union of a sample's inner polar
+    balls, this is the one-sided distance the paper's Theorem 16 bounds.
+
+    Parameters
+    ----------
+    centers : (k, 3) array_like
+    radii : (k,) array_like
+    samples : (n, 3) array_like
+        At least one point.
+    per_ball : int
+        Points drawn on each sphere (>= 1).
+    seed : int
+        Seed of the generator (same seed, same points).
+
+    Returns
+    -------
+    UnionBoundaryDistance
+
+    Examples
+    --------
+    >>> import numpy as np, shapequery as sq
+    >>> u = sq.union_boundary_distance([[0, 0, 0]], [1.0], [[0, 0, 0]], per_ball=10)
+    >>> round(u.max, 12), len(u.points)
+    (1.0, 10)
+    """
+    c, r = _balls(centers, radii)
+    s = points_array(samples, "samples")
+    mx, mean, points, ball, distances = _core.union_boundary_distance(
+        c, r, s, _count(per_ball, "per_ball", 1), _seed(seed)
+    )
+    return UnionBoundaryDistance(float(mx), float(mean), points, ball, distances)
+
+
+def dual_shape(centers: ArrayLike, radii: ArrayLike) -> SimplicialComplex:
+    """The dual shape (dual complex) of a union of balls.
+
+    Edelsbrunner's dual complex: a simplex for every set of balls whose pieces
+    (each ball cut by its power cell) share a point. It is the weighted alpha
+    shape at alpha = 0 (CGAL's ``Fixed_alpha_shape_3`` over
+    ``Regular_triangulation_3``, weights ``radii**2``, exact predicates: all
+    simplices classified INTERIOR, REGULAR or SINGULAR), and by the nerve
+    theorem it is homotopy equivalent to the union: the same Euler
+    characteristic (a ring of balls: 0; one blob: 1; a hollow shell: 2).
+
+    Parameters
+    ----------
+    centers : (k, 3) array_like
+        Spanning 3-D (at least 4 distinct balls, not coplanar).
+    radii : (k,) array_like
+
+    Returns
+    -------
+    SimplicialComplex
+        Over ``centers``; simplices list their vertices ascending, rows sorted.
+        Identical balls appear once (the first); balls whose power cell misses
+        them (covered by others) are in no simplex.
+
+    Examples
+    --------
+    Four unit balls at the corners of a regular tetrahedron of edge 1.5 meet
+    pairwise and all together: the complex is the solid tetrahedron.
+
+    >>> import numpy as np, shapequery as sq
+    >>> c = 1.5 / np.sqrt(8) * np.array([[1, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1]])
+    >>> k = sq.dual_shape(c, np.ones(4))
+    >>> len(k.vertices), len(k.edges), len(k.triangles), len(k.tetrahedra), k.euler_characteristic
+    (4, 6, 4, 1, 1)
+    """
+    c, r = _balls(centers, radii)
+    vertices, edges, triangles, tetrahedra = _core.dual_shape(c, r)
+    return SimplicialComplex(c, vertices, edges, triangles, tetrahedra)

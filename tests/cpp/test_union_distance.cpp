@@ -1,0 +1,35 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <vector>
+
+#include "shapequery/error.hpp"
+#include "shapequery/union_distance.hpp"
+
+using namespace shapequery;
+
+TEST_CASE("union_distance: two unit balls, outside and on the crease axis", "[union_distance]") {
+  const std::vector<double> c{0, 0, 0, 1, 0, 0};
+  const std::vector<double> r{1, 1};
+  const std::vector<double> x{3, 0, 0, 0.5, 0, 0, -0.5, 0, 0};
+  const auto d = union_distance(points_view(c.data(), 2), r.data(), points_view(x.data(), 3));
+  REQUIRE(d.size() == 3);
+  CHECK(d[0] == Approx(1.0).margin(1e-14));
+  CHECK(d[1] == Approx(-std::sqrt(0.75)).margin(1e-14));
+  CHECK(d[2] == Approx(-0.5).margin(1e-14));
+}
+
+TEST_CASE("union_boundary_distance: one ball about its centre", "[union_distance]") {
+  const std::vector<double> c{0, 0, 0};
+  const std::vector<double> r{2};
+  UnionBoundaryDistanceOptions o;
+  o.per_ball = 20;
+  const auto u =
+      union_boundary_distance(points_view(c.data(), 1), r.data(), points_view(c.data(), 1), o);
+  CHECK(u.points.rows == 20);
+  CHECK(u.max == Approx(2.0));
+  CHECK(u.mean == Approx(2.0));
+  o.per_ball = 0;
+  CHECK_THROWS_AS(
+      union_boundary_distance(points_view(c.data(), 1), r.data(), points_view(c.data(), 1), o),
+      InvalidInput);
+}

@@ -1,0 +1,56 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "shapequery/error.hpp"
+#include "shapequery/union_volume.hpp"
+
+using namespace shapequery;
+
+namespace {
+const double pi = 3.14159265358979323846;
+double ball(double r) { return 4.0 / 3.0 * pi * r * r * r; }
+}  // namespace
+
+TEST_CASE("union_volume: two unit balls at distance 1", "[union_volume]") {
+  const std::vector<double> c{0, 0, 0, 1, 0, 0};
+  const std::vector<double> r{1, 1};
+  const UnionVolume u = union_volume(points_view(c.data(), 2), r.data());
+  CHECK(u.volume == Approx(27 * pi / 12).epsilon(1e-13));
+  CHECK(u.standard_error == 0);
+}
+
+TEST_CASE("union_volume: exact agrees with Monte Carlo on random balls", "[union_volume]") {
+  std::mt19937_64 g(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  const index_t n = 80;
+  std::vector<double> c(3 * n), r(n);
+  for (auto& x : c) x = u(g);
+  for (auto& x : r) x = 0.05 + 0.2 * u(g);
+  const auto view = points_view(c.data(), n);
+  const UnionVolume exact = union_volume(view, r.data());
+  UnionVolumeOptions mc;
+  mc.method = UnionVolumeMethod::monte_carlo;
+  mc.samples = 200000;
+  const UnionVolume est = union_volume(view, r.data(), mc);
+  CHECK(std::abs(exact.volume - est.volume) < 4.5 * est.standard_error);
+  double sum = 0;
+  for (index_t i = 0; i < n; ++i) {
+    CHECK(exact.ball_volumes[i] <= ball(r[i]) * (1 + 1e-12));
+    sum += exact.ball_volumes[i];
+  }
+  CHECK(sum == Approx(exact.volume).epsilon(1e-13));
+}
+
+TEST_CASE("union_volume: disjoint balls sum, bad radii throw", "[union_volume]") {
+  const std::vector<double> c{0, 0, 0, 10, 0, 0, 0, 10, 0, 0, 0, 10};
+  std::vector<double> r{1, 2, 0.5, 1.5};
+  const auto view = points_view(c.data(), 4);
+  CHECK(union_volume(view, r.data()).volume ==
+        Approx(ball(1) + ball(2) + ball(0.5) + ball(1.5)).epsilon(1e-13));
+  r[2] = -1;
+  CHECK_THROWS_AS(union_volume(view, r.data()), InvalidInput);
+  r[2] = NAN;
+  CHECK_THROWS_AS(union_volume(view, r.data()), InvalidInput);
+}
