@@ -6,9 +6,11 @@
 
 #include <algorithm>
 #include <array>
+#include <string>
 #include <vector>
 
 #include "detail/regular_triangulation.hpp"
+#include "shapequery/error.hpp"
 #include "shapequery/union_volume.hpp"
 
 namespace shapequery {
@@ -44,8 +46,11 @@ SimplicialComplex dual_shape(const PointsView& centers, const double* radii) {
   Rt rt;
   detail::insert_points<Rt, 3>(rt, centers, weights.data());
   if (rt.dimension() < 3)
-    detail::fail_dimension(centers, rt.dimension(), static_cast<index_t>(rt.number_of_vertices()),
-                           true);
+    throw DegenerateInput("centers: the dual shape needs balls whose centres span 3-D; got " +
+                          std::to_string(centers.n) + " balls (" +
+                          std::to_string(rt.number_of_vertices()) +
+                          " after hidden and identical ones) spanning " +
+                          std::to_string(std::max(rt.dimension(), 0)) + " dimensions");
   // Merged identical balls: every vertex named by the smallest of its inputs.
   detail::map_vertices(rt, rt.finite_vertex_handles(), centers, weights.data(),
                        static_cast<index_t>(rt.number_of_vertices()));

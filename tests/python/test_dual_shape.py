@@ -133,5 +133,10 @@ def test_degenerate_and_bad_input():
         sq.dual_shape(np.c_[np.random.default_rng(0).random((10, 2)), np.zeros(10)], np.ones(10))
     with pytest.raises(sq.DegenerateInputError):
         sq.dual_shape(np.eye(3), np.ones(3))
+    flat = np.c_[np.random.default_rng(1).random((5, 2)), np.zeros(5)]
+    with pytest.raises(sq.DegenerateInputError, match=r"^centers: the dual shape needs balls "
+                       r"whose centres span 3-D; got 5 balls \(5 after hidden and identical "
+                       r"ones\) spanning 2 dimensions"):
+        sq.dual_shape(flat, np.ones(5))
     with pytest.raises(sq.InvalidInputError, match=r"^radii\[0\] must be finite and >= 0"):
         sq.dual_shape(np.random.default_rng(0).random((10, 3)), -np.ones(10))

@@ -31,7 +31,20 @@ ENTRY_POINTS = {
     "regular_triangulation": (
         lambda x: sq.regular_triangulation(x, np.full(len(x), 0.01)), "points", 3),
     "power_diagram": (lambda x: sq.power_diagram(x, np.full(len(x), 0.01)), "points", 3),
+    "union_volume": (lambda x: sq.union_volume(x, np.full(len(x), 0.1)), "centers", 3),
+    "union_distance[centers]": (
+        lambda x: sq.union_distance(x, np.full(len(x), 0.1), P3), "centers", 3),
+    "union_distance[points]": (
+        lambda x: sq.union_distance(P3, np.full(20, 0.1), x), "points", 3),
+    "union_boundary_distance[samples]": (
+        lambda x: sq.union_boundary_distance(P3, np.full(20, 0.1), x), "samples", 3),
+    "dual_shape": (lambda x: sq.dual_shape(x, np.full(len(x), 0.1)), "centers", 3),
 }
+
+#: entry points whose answer for empty input is documented (no balls: volume 0,
+#: distance +inf; no points: no distances)
+EMPTY_ALLOWED = {"in_convex_hull[queries]", "union_volume", "union_distance[centers]",
+                 "union_distance[points]"}
 
 
 @pytest.mark.parametrize("name", ENTRY_POINTS)
@@ -54,7 +67,7 @@ def test_wrong_shapes_and_dtypes(name):
         call((P3 if dim == 3 else P2).astype(complex))
 
 
-@pytest.mark.parametrize("name", [n for n in ENTRY_POINTS if n != "in_convex_hull[queries]"])
+@pytest.mark.parametrize("name", [n for n in ENTRY_POINTS if n not in EMPTY_ALLOWED])
 def test_empty_input_is_refused(name):
     call, arg, dim = ENTRY_POINTS[name]
     with pytest.raises(sq.InvalidInputError, match=rf"^{arg}"):
