@@ -29,6 +29,9 @@ void bind_power_diagram(py::module_& m);
 void bind_sample_surface(py::module_& m);
 void bind_power_crust(py::module_& m);
 void bind_poles(py::module_& m);
+void bind_union_volume(py::module_& m);
+void bind_union_distance(py::module_& m);
+void bind_dual_shape(py::module_& m);
 }  // namespace shapequery::bindings
 
 PYBIND11_MODULE(_core, m, py::mod_gil_not_used()) {
@@ -60,4 +63,7 @@ PYBIND11_MODULE(_core, m, py::mod_gil_not_used()) {
   bind_sample_surface(m);
   bind_power_crust(m);
   bind_poles(m);
+  bind_union_volume(m);
+  bind_union_distance(m);
+  bind_dual_shape(m);
 }

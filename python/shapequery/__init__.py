@@ -50,6 +50,14 @@ from .normals import face_areas, face_normals, vertex_normals
 from .pipeline import MedialAxis, medial_axis
 from .sampling import SurfaceSamples, sample_surface
 from .topology import Topology, topology
+from .union import (
+    UnionBoundaryDistance,
+    UnionVolume,
+    dual_shape,
+    union_boundary_distance,
+    union_distance,
+    union_volume,
+)
 
 __version__: str = _core.__version__
 
@@ -81,6 +89,8 @@ __all__ = [
     "SimplicialComplex",
     "Topology",
     "Triangulation",
+    "UnionBoundaryDistance",
+    "UnionVolume",
     "aabb",
     "angle_deficits",
     "as_mesh",
@@ -90,6 +100,7 @@ __all__ = [
     "contains",
     "convex_hull",
     "delaunay",
+    "dual_shape",
     "face_areas",
     "face_normals",
     "gaussian_curvature",
@@ -113,6 +124,9 @@ __all__ = [
     "save_balls",
     "save_complex",
     "topology",
+    "union_boundary_distance",
+    "union_distance",
+    "union_volume",
     "vertex_areas",
     "vertex_normals",
     "voronoi",

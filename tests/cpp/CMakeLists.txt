@@ -24,6 +24,9 @@ add_executable(shapequery_tests
   test_voronoi.cpp
   test_sample_surface.cpp
   test_power_crust.cpp
-  test_poles.cpp)
+  test_poles.cpp
+  test_union_volume.cpp
+  test_union_distance.cpp
+  test_dual_shape.cpp)
 target_link_libraries(shapequery_tests PRIVATE shapequery::shapequery Catch2::Catch2)
 catch_discover_tests(shapequery_tests)

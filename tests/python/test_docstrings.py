@@ -21,6 +21,7 @@ MODULES = [
     "shapequery._shapes",
     "shapequery.sampling",
     "shapequery.medial",
+    "shapequery.union",
 ]
 
 
