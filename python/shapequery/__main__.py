@@ -75,7 +75,12 @@ def _add_medial_axis_parser(commands: Any) -> None:
     p.add_argument("-o", "--output", required=True, metavar="OUTDIR", help="output folder")
     p.add_argument("--samples", type=int, metavar="N",
                    help="use N area-uniform samples of the mesh's surface instead of its vertices")
-    p.add_argument("--seed", type=int, default=0, help="seed of the surface samples (default 0)")
+    p.add_argument("--seed", type=int, default=0,
+                   help="seed of the surface samples and the noise (default 0)")
+    p.add_argument("--noise", type=float, default=0.0, metavar="SIGMA",
+                   help="add Gaussian noise of SIGMA times the bounding-box diagonal to the "
+                   "points (e.g. 1e-7: samples of planar faces are exactly coplanar, a "
+                   "degenerate Delaunay input; default 0)")
     p.add_argument("--labels", choices=("power_crust", "mesh"), default="power_crust",
                    help="label the poles by the power crust's propagation (default) or by "
                    "the input mesh (closed meshes only)")
@@ -125,6 +130,17 @@ def _medial_axis(args: Any) -> int:
             else:
                 points = mesh.vertices
                 what = f"the {len(points)} vertices of {args.input}"
+        if args.noise:
+            import numpy as np
+
+            if not (args.noise > 0 and np.isfinite(args.noise)):
+                print(f"{name}: --noise must be a positive number", file=sys.stderr)
+                return 2
+            points = np.asarray(points, dtype=np.float64)
+            diagonal = float(np.linalg.norm(points.max(axis=0) - points.min(axis=0)))
+            rng = np.random.default_rng(args.seed)
+            points = points + rng.normal(scale=args.noise * diagonal, size=points.shape)
+            what += f", noise {args.noise:g} of the diagonal"
         print(f"{name}: {what}", file=sys.stderr)
         result = sq.medial_axis(points, mesh=mesh if args.labels == "mesh" else None,
                                 threads=args.threads, progress=not args.quiet)

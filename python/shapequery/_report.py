@@ -233,6 +233,8 @@ def _diagrams_section(mesh: Mesh, w: Callable[[str], Any], run: Callable[..., An
 
 #: Surface samples the report's medial-axis section draws (area-uniform, seed 0).
 MEDIAL_SAMPLES = 20_000
+#: Gaussian noise added to them, in units of their bounding-box diagonal.
+MEDIAL_NOISE = 1e-7
 
 
 def _medial_axis_section(mesh: Mesh, w: Callable[[str], Any], run: Callable[..., Any]) -> None:
@@ -242,9 +244,15 @@ def _medial_axis_section(mesh: Mesh, w: Callable[[str], Any], run: Callable[...,
     from .pipeline import medial_axis
     from .sampling import sample_surface
 
-    w(f"Medial axis ({MEDIAL_SAMPLES} area-uniform surface samples, seed 0)\n")
+    w(f"Medial axis ({MEDIAL_SAMPLES} area-uniform surface samples, seed 0, noise "
+      f"{MEDIAL_NOISE:g} of the diagonal)\n")
     try:
         points = run("sample_surface", lambda: sample_surface(mesh, MEDIAL_SAMPLES, seed=0)).points
+        # Samples of one planar face are exactly coplanar: a degenerate Delaunay input
+        # (flat cells). Noise of 1e-7 of the diagonal breaks the ties.
+        diagonal = float(np.linalg.norm(points.max(axis=0) - points.min(axis=0)))
+        points = points + np.random.default_rng(0).normal(scale=MEDIAL_NOISE * diagonal,
+                                                          size=points.shape)
         ma = run("medial_axis", lambda: medial_axis(points))
     except ShapeQueryError as exc:
         w(f"  not defined: {exc}\n\n")

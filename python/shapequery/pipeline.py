@@ -18,6 +18,7 @@ from typing import Any, TextIO, TypeVar
 
 import numpy as np
 
+from ._errors import DegenerateInputError
 from ._mesh import Mesh
 from ._shapes import Balls, SimplicialComplex
 from ._typing import MeshLike
@@ -53,7 +54,8 @@ class MedialAxis:
         ``poles.centers``): powercrust's simplified medial axis.
     dual_shape : SimplicialComplex
         The dual complex of the union of the inner balls (over ``inner_balls.centers``),
-        homotopy equivalent to the union (Amenta & Kolluri, Theorem 14).
+        homotopy equivalent to the union (Amenta & Kolluri, Theorem 14); empty when
+        the inner balls do not span 3-D (fewer than 4, or coplanar).
     crust : Mesh
         The power crust: polygons between inner and outer power cells.
     timings : dict of str to float
@@ -139,14 +141,17 @@ def medial_axis(
     Examples
     --------
     >>> import numpy as np, shapequery as sq
-    >>> rng = np.random.default_rng(0)
-    >>> u = rng.normal(size=(4000, 3))
-    >>> sphere = u / np.linalg.norm(u, axis=1, keepdims=True) * (1 + 1e-4 * rng.random((4000, 1)))
-    >>> ma = sq.medial_axis(sphere)
-    >>> bool(np.abs(ma.inner_balls.radii - 1).max() < 0.05)   # the inner radii tend to R
-    True
-    >>> ma.dual_shape.euler_characteristic, sq.topology(ma.crust).genus
-    (1, 0)
+    >>> rng = np.random.default_rng(0)                     # 3000 samples of a torus
+    >>> u, v = rng.random((2, 3000)) * 2 * np.pi              # (R = 1, r = 0.4)
+    >>> points = np.column_stack([(1 + 0.4 * np.cos(v)) * np.cos(u),
+    ...                           (1 + 0.4 * np.cos(v)) * np.sin(u), 0.4 * np.sin(v)])
+    >>> ma = sq.medial_axis(points + rng.normal(scale=1e-5, size=points.shape))
+    >>> b = ma.inner_balls                                    # near the core circle, radius r
+    >>> core = np.hypot(np.hypot(b.centers[:, 0], b.centers[:, 1]) - 1, b.centers[:, 2])
+    >>> bool(np.median(core) < 1e-3), bool(np.median(np.abs(b.radii - 0.4)) < 1e-3)
+    (True, True)
+    >>> ma.dual_shape.euler_characteristic, sq.topology(ma.crust).genus   # a solid torus
+    (0, 1)
     """
     from .crust import power_crust
     from .medial import poles as compute_poles
@@ -179,9 +184,20 @@ def medial_axis(
         return Balls(np.ascontiguousarray(p.centers[keep]), np.ascontiguousarray(p.radii[keep]))
 
     balls = stage(3, "inner_balls", inner)
-    dual = stage(4, "dual_shape", lambda: dual_shape(balls.centers, balls.radii))
+    def make_dual() -> SimplicialComplex:
+        try:
+            return dual_shape(balls.centers, balls.radii)
+        except DegenerateInputError:  # fewer than 4 inner balls, or coplanar ones
+            return _empty_complex(balls.centers)
+
+    dual = stage(4, "dual_shape", make_dual)
     return MedialAxis(samples, p, crust.labels, crust.confidence, method, balls,
                       crust.power_shape, dual, crust.mesh, timings)
+
+
+def _empty_complex(points: np.ndarray) -> SimplicialComplex:
+    return SimplicialComplex(points, np.zeros(0, np.int64), np.zeros((0, 2), np.int64),
+                             np.zeros((0, 3), np.int64), np.zeros((0, 4), np.int64))
 
 
 @contextmanager

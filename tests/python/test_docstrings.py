@@ -20,6 +20,7 @@ MODULES = [
     "shapequery.diagrams",
     "shapequery._shapes",
     "shapequery.sampling",
+    "shapequery.pipeline",
     "shapequery.medial",
     "shapequery.union",
 ]

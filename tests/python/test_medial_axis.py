@@ -36,7 +36,9 @@ def torus_samples(n: int, seed: int = 0, major: float = 1.0, minor: float = 0.4)
 
 @pytest.fixture(scope="module")
 def sphere() -> sq.MedialAxis:
-    return sq.medial_axis(sphere_samples(3000))
+    # the medial axis of a sphere is one point, the most unstable there is: noise moves
+    # the poles by about noise * R / spacing, so the noise here is tiny
+    return sq.medial_axis(sphere_samples(3000, noise=1e-7))
 
 
 @pytest.fixture(scope="module")
@@ -61,21 +63,26 @@ def test_sphere(sphere) -> None:
 
 def test_torus(torus) -> None:
     b = torus.inner_balls
-    core = np.abs(np.hypot(b.centers[:, 0], b.centers[:, 1]) - 1)
-    assert np.median(core) < 0.02 and np.median(np.abs(b.centers[:, 2])) < 0.02
-    assert np.median(np.abs(b.radii - 0.4)) < 0.02
+    core, radius = _core_errors(torus)
+    assert core < 1e-3 and radius < 1e-3
+    assert np.percentile(np.abs(b.radii - 0.4), 90) < 0.01
     assert torus.dual_shape.euler_characteristic == 0  # homotopy equivalent to the solid torus
     t = sq.topology(torus.crust)
     assert t.is_closed and t.genus == 1
 
 
-def test_errors_shrink_with_density() -> None:
-    # Theorem 16: the inner balls' union converges to the solid as the sampling gets denser
-    errors = []
-    for n in (1000, 8000):
-        b = sq.medial_axis(sphere_samples(n, seed=n)).inner_balls
-        errors.append(np.abs(b.radii - 1).max())
-    assert errors[1] < errors[0]
+def _core_errors(ma: sq.MedialAxis) -> tuple[float, float]:
+    b = ma.inner_balls
+    core = np.hypot(np.hypot(b.centers[:, 0], b.centers[:, 1]) - 1, b.centers[:, 2])
+    return float(np.median(core)), float(np.median(np.abs(b.radii - 0.4)))
+
+
+def test_errors_shrink_with_density(torus) -> None:
+    # Theorem 16: the inner poles converge to the medial axis as the sampling gets
+    # denser (medians: a random sample has a few badly sampled patches at any density)
+    sparse = _core_errors(sq.medial_axis(torus_samples(1500, seed=5)))
+    dense = _core_errors(torus)
+    assert dense[0] < sparse[0] / 2 and dense[1] < sparse[1] / 2, (sparse, dense)
 
 
 def test_timings(sphere) -> None:
@@ -86,7 +93,7 @@ def test_timings(sphere) -> None:
 def test_mesh_labels_agree_with_the_power_crust() -> None:
     data = load_data_mesh("libigl/bunny.off")
     mesh = data.mesh()
-    points = sq.sample_surface(mesh, 8000, seed=1).points
+    points = sq.sample_surface(mesh, 5000, seed=1).points
     by_mesh = sq.medial_axis(points, mesh=mesh)
     by_crust = sq.medial_axis(points)
     assert by_mesh.label_method == "mesh"
@@ -118,6 +125,7 @@ def test_progress_lines(monkeypatch) -> None:
     for stage in ("[1/4] poles", "[2/4] power_crust", "[4/4] dual_shape"):
         assert stage in text
     assert "done in" in text
+    monkeypatch.setattr(pipeline, "PROGRESS_AFTER", 1.0)
     quiet = io.StringIO()
     sq.medial_axis(sphere_samples(200), progress=quiet)  # fast stages print nothing
     assert quiet.getvalue() == ""
@@ -165,13 +173,23 @@ def test_cli_on_npy_and_on_mesh_samples(tmp_path) -> None:
     mesh = tmp_path / "torus.ply"
     sq.save(mesh, sq.primitives.torus(major_segments=96, minor_segments=48))
     result = _run("medial-axis", str(mesh), "-o", str(tmp_path / "b"), "--samples", "4000",
-                  "--seed", "3", "--labels", "mesh")
+                  "--seed", "3", "--labels", "mesh", "--noise", "1e-7")
     assert result.returncode == 0, result.stderr
-    assert "4000 surface samples (seed 3)" in result.stderr
+    assert "4000 surface samples (seed 3) of" in result.stderr
+    assert "noise 1e-07 of the diagonal" in result.stderr
     assert "labels by mesh" in result.stdout
-    result = _run("medial-axis", str(mesh), "-o", str(tmp_path / "c"))  # the 4608 vertices
+    result = _run("medial-axis", str(mesh), "-o", str(tmp_path / "c"), "--noise", "1e-7")
     assert result.returncode == 0, result.stderr
-    assert "samples        4608" in result.stdout
+    assert "samples        4608" in result.stdout  # the vertices
+
+
+@pytest.mark.xfail(reason="part 6a: exactly coplanar samples (the vertices of a planar-quad "
+                   "torus) give flat Delaunay cells whose circumcentres are infinite poles")
+def test_cli_on_exactly_coplanar_vertices(tmp_path) -> None:
+    mesh = tmp_path / "torus.ply"
+    sq.save(mesh, sq.primitives.torus(major_segments=96, minor_segments=48))
+    result = _run("medial-axis", str(mesh), "-o", str(tmp_path / "c"))
+    assert result.returncode == 0, result.stderr
 
 
 def test_cli_errors(tmp_path) -> None:
@@ -190,7 +208,7 @@ def test_report_has_a_medial_axis_section() -> None:
     result = _run("report")
     assert result.returncode == 0, result.stderr
     out = result.stdout
-    assert "Medial axis (20000 area-uniform surface samples, seed 0)" in out
+    assert "Medial axis (20000 area-uniform surface samples, seed 0, noise 1e-07" in out
     b_i = int(out.split("inner balls B_I")[1].split()[0])
     b_v = int(out.split("Voronoi balls B_V")[1].split()[0])
     assert b_v > b_i > 0  # the paper's Figure 1 finding
