@@ -24,11 +24,11 @@ u, v = rng.random((2, 4 * n)) * 2 * np.pi
 keep = rng.random(4 * n) < (R + r * np.cos(v)) / (R + r)  # area-uniform on the torus
 u, v = u[keep][:n], v[keep][:n]
 points = np.column_stack([(R + r * np.cos(v)) * np.cos(u), (R + r * np.cos(v)) * np.sin(u),
-                          r * np.sin(v)]) + rng.normal(scale=1e-4, size=(n, 3))
+                          r * np.sin(v)]) + rng.normal(scale=1e-5, size=(n, 3))
 
 ma = sq.medial_axis(points)
 balls = ma.inner_balls
-core = np.abs(np.hypot(balls.centers[:, 0], balls.centers[:, 1]) - R)
+core = np.hypot(np.hypot(balls.centers[:, 0], balls.centers[:, 1]) - R, balls.centers[:, 2])
 t = sq.topology(ma.crust)
 print(f"{len(balls)} inner balls: distance to the core circle median {np.median(core):.2g}, "
       f"radius median {np.median(balls.radii):.4f} (r = {r})")
@@ -39,7 +39,7 @@ fig = plt.figure(figsize=(9, 4.2), dpi=90)
 ax = fig.add_subplot(1, 2, 1, projection="3d")
 order = np.argsort(balls.centers[:, 1])
 sc = ax.scatter(*balls.centers[order].T, c=balls.radii[order], s=2, cmap="viridis",
-                vmin=0.3, vmax=0.45, depthshade=False)
+                vmin=0.38, vmax=0.41, depthshade=False)
 fig.colorbar(sc, ax=ax, shrink=0.6, label="inner ball radius")
 ax.set_title(f"inner polar balls B_I ({len(balls)})", fontsize=10)
 
