@@ -161,7 +161,7 @@ def _medial_axis(args: Any) -> int:
     print(f"power crust    {t.vertices} vertices, {t.faces} faces, closed {t.is_closed}, "
           f"genus {genus}, {t.components} components")
     print("timings        " + ", ".join(f"{k} {v:.3f} s" for k, v in result.timings.items()))
-    for kind, path in paths.items():
+    for path in paths.values():
         print(f"wrote          {path}")
     return 0
 

@@ -12,7 +12,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 import shapequery as sq
 import shapequery.pipeline as pipeline
 from conftest import load_data_mesh

@@ -5,10 +5,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from scipy import stats
-
 import shapequery as sq
 from conftest import cube_quads, load_data_mesh, perturbed_icosphere, subdivide
+from scipy import stats
 
 
 def _areas(vertices: np.ndarray, triangles: np.ndarray) -> np.ndarray:

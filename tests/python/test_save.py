@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 import shapequery as sq
 from conftest import load_data_mesh
 
