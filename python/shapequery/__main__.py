@@ -148,19 +148,7 @@ def _medial_axis(args: Any) -> int:
     except (OSError, ValueError, sq.ShapeQueryError) as exc:
         print(f"{name}: {exc}", file=sys.stderr)
         return 2
-    t = sq.topology(result.crust)
-    genus = t.genus if t.genus is not None else "undefined"
-    print(f"samples        {len(result.points)}")
-    print(f"poles          {len(result.labels)} ({int((result.labels > 0).sum())} inner, "
-          f"{int((result.labels < 0).sum())} outer, {result.n_unlabeled} unlabeled; "
-          f"labels by {result.label_method})")
-    print(f"inner balls    {len(result.inner_balls)}")
-    for label, k in (("power shape", result.power_shape), ("dual shape", result.dual_shape)):
-        print(f"{label:<14} {len(k.vertices)} V, {len(k.edges)} E, {len(k.triangles)} F, "
-              f"{len(k.tetrahedra)} T, chi = {k.euler_characteristic}")
-    print(f"power crust    {t.vertices} vertices, {t.faces} faces, closed {t.is_closed}, "
-          f"genus {genus}, {t.components} components")
-    print("timings        " + ", ".join(f"{k} {v:.3f} s" for k, v in result.timings.items()))
+    print(result.summary())
     for path in paths.values():
         print(f"wrote          {path}")
     return 0

@@ -257,9 +257,7 @@ def _medial_axis_section(mesh: Mesh, w: Callable[[str], Any], run: Callable[...,
     except ShapeQueryError as exc:
         w(f"  not defined: {exc}\n\n")
         return
-    w(f"  poles              {len(ma.labels)} ({int((ma.labels > 0).sum())} inner, "
-      f"{int((ma.labels < 0).sum())} outer, {ma.n_unlabeled} unlabeled)\n")
-    w(f"  inner balls B_I    {len(ma.inner_balls)}\n")
+    w(ma.summary(indent="  ") + "\n")
     t = topology(mesh)
     if t.is_closed:
         try:
@@ -270,14 +268,7 @@ def _medial_axis_section(mesh: Mesh, w: Callable[[str], Any], run: Callable[...,
             w(f"  Voronoi balls B_V  not defined: {exc}\n")
     else:
         w("  Voronoi balls B_V  not defined (the mesh is not closed)\n")
-    for label, k in (("power shape", ma.power_shape), ("dual shape", ma.dual_shape)):
-        w(f"  {label:<18} {len(k.vertices)} V, {len(k.edges)} E, {len(k.triangles)} F, "
-          f"{len(k.tetrahedra)} T: chi {k.euler_characteristic}\n")
-    c = topology(ma.crust)
     genus = lambda g: g if g is not None else "undefined"  # noqa: E731
-    w(f"  power crust        {c.faces} faces, closed {c.is_closed}, {c.components} components, "
-      f"genus {genus(c.genus)}, chi {c.euler_characteristic}\n")
     w(f"  input surface      closed {t.is_closed}, {t.components} components, "
       f"genus {genus(t.genus)}, chi {t.euler_characteristic}\n")
-    w("  stages             " + ", ".join(f"{k} {v * 1e3:.0f} ms" for k, v in ma.timings.items())
-      + "\n\n")
+    w("\n")

@@ -78,6 +78,31 @@ class MedialAxis:
         """Poles left unlabeled (0 on a good sample)."""
         return int(np.count_nonzero(self.labels == 0))
 
+    def summary(self, indent: str = "") -> str:
+        """Counts, Euler characteristics, the crust's topology and the timings, one per line.
+
+        Shared by ``shapequery medial-axis`` and ``shapequery report``.
+        """
+        from .topology import topology
+
+        labels = self.labels
+        t = topology(self.crust)
+        genus = t.genus if t.genus is not None else "undefined"
+        rows = [
+            ("samples", f"{len(self.points)}"),
+            ("poles", f"{len(labels)} ({int((labels > 0).sum())} inner, "
+                      f"{int((labels < 0).sum())} outer, {self.n_unlabeled} unlabeled; "
+                      f"labels by {self.label_method})"),
+            ("inner balls B_I", f"{len(self.inner_balls)}"),
+        ]
+        for label, k in (("power shape", self.power_shape), ("dual shape", self.dual_shape)):
+            rows.append((label, f"{len(k.vertices)} V, {len(k.edges)} E, {len(k.triangles)} F, "
+                                f"{len(k.tetrahedra)} T: chi {k.euler_characteristic}"))
+        rows.append(("power crust", f"{t.faces} faces, closed {t.is_closed}, {t.components} "
+                                    f"components, genus {genus}, chi {t.euler_characteristic}"))
+        rows.append(("stages", ", ".join(f"{k} {v:.3f} s" for k, v in self.timings.items())))
+        return "\n".join(f"{indent}{label:<18} {text}" for label, text in rows)
+
     def save(self, outdir: str | os.PathLike[str]) -> dict[str, str]:
         """Write the results for viewers into ``outdir`` (created if needed).
 

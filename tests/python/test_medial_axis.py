@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import io
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -84,6 +85,15 @@ def test_errors_shrink_with_density(torus) -> None:
     assert dense[0] < sparse[0] / 2 and dense[1] < sparse[1] / 2, (sparse, dense)
 
 
+def test_summary(sphere) -> None:
+    text = sphere.summary(indent="  ")
+    t = sq.topology(sphere.crust)
+    assert f"  inner balls B_I    {len(sphere.inner_balls)}\n" in text
+    assert f"{t.faces} faces, closed True, 1 components, genus 0, chi 2" in text
+    k = sphere.dual_shape
+    assert f"{len(k.vertices)} V, {len(k.edges)} E, {len(k.triangles)} F" in text
+
+
 def test_timings(sphere) -> None:
     assert list(sphere.timings) == ["poles", "power_crust", "inner_balls", "dual_shape"]
     assert all(t >= 0 for t in sphere.timings.values())
@@ -157,7 +167,7 @@ def test_cli_on_a_point_file(tmp_path) -> None:
     np.savetxt(tmp_path / "torus.xyz", points, fmt="%.17g")
     result = _run("medial-axis", str(tmp_path / "torus.xyz"), "-o", str(tmp_path / "out"))
     assert result.returncode == 0, result.stderr
-    assert "samples        3000" in result.stdout
+    assert re.search(r"^samples +3000$", result.stdout, re.M)
     assert "genus 1" in result.stdout and "closed True" in result.stdout
     for name in ("inner_balls", "poles", "power_shape", "dual_shape", "crust"):
         assert (tmp_path / "out" / f"{name}.ply").is_file()
@@ -179,7 +189,7 @@ def test_cli_on_npy_and_on_mesh_samples(tmp_path) -> None:
     assert "labels by mesh" in result.stdout
     result = _run("medial-axis", str(mesh), "-o", str(tmp_path / "c"), "--noise", "1e-7")
     assert result.returncode == 0, result.stderr
-    assert "samples        4608" in result.stdout  # the vertices
+    assert re.search(r"^samples +4608$", result.stdout, re.M)  # the vertices
 
 
 @pytest.mark.xfail(reason="part 6a: exactly coplanar samples (the vertices of a planar-quad "
@@ -211,5 +221,7 @@ def test_report_has_a_medial_axis_section() -> None:
     b_i = int(out.split("inner balls B_I")[1].split()[0])
     b_v = int(out.split("Voronoi balls B_V")[1].split()[0])
     assert b_v > b_i > 0  # the paper's Figure 1 finding
-    assert "genus 1, chi 0" in out.split("power crust        ")[1].split("\n")[0]
+    assert re.search(r"^  power crust +\d+ faces, closed True, 1 components, genus 1, chi 0$", out,
+                     re.M)
+    assert re.search(r"^  input surface +closed True, 1 components, genus 1, chi 0$", out, re.M)
     assert "dual shape" in out
