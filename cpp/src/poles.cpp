@@ -1,7 +1,9 @@
 #include "shapequery/poles.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -11,6 +13,21 @@
 #include "detail/parallel.hpp"
 #include "detail/vertex_groups.hpp"
 #include "shapequery/error.hpp"
+#ifdef POLES_TIMING
+#include <chrono>
+#include <cstdio>
+#define TICK(name)                                                                         \
+  do {                                                                                     \
+    auto now_ = std::chrono::steady_clock::now();                                          \
+    std::fprintf(stderr, "%-10s %.3f\n", name,                                             \
+                 std::chrono::duration<double>(now_ - t0_).count());                       \
+    t0_ = now_;                                                                            \
+  } while (0)
+#else
+#define TICK(name) \
+  do {             \
+  } while (0)
+#endif
 
 namespace shapequery {
 
@@ -18,18 +35,29 @@ namespace {
 
 using K = detail::Kernel;
 
-void write_row(std::ostringstream& s, const PointsView& p, index_t i) {
-  const double* r = p.row(i);
-  s << '(' << r[0] << ", " << r[1] << ", " << r[2] << ')';
+/// The affine dimension of the samples (0 to 3), by exact predicates: the
+/// triangulation starts from the box corners, so it cannot tell.
+int affine_rank(const PointsView& s) {
+  const auto pt = [&](index_t i) { return K::Point_3(s.row(i)[0], s.row(i)[1], s.row(i)[2]); };
+  const K::Point_3 a = pt(0);
+  index_t i = 1;
+  while (i < s.n && pt(i) == a) ++i;
+  if (i == s.n) return 0;
+  const K::Point_3 b = pt(i);
+  while (i < s.n && CGAL::collinear(a, b, pt(i))) ++i;
+  if (i == s.n) return 1;
+  const K::Point_3 c = pt(i);
+  while (i < s.n && CGAL::coplanar(a, b, c, pt(i))) ++i;
+  return i == s.n ? 2 : 3;
 }
 
 [[noreturn]] void fail_rank(const PointsView& samples, int rank) {
   std::ostringstream s;
   s << "points: poles need samples that span space; the " << samples.n << " samples span "
-    << std::max(rank, 0) << " dimension" << (rank == 1 ? "" : "s");
+    << rank << " dimension" << (rank == 1 ? "" : "s");
   if (rank == 2) s << " (coplanar)";
   if (rank == 1) s << " (collinear)";
-  if (rank <= 0) s << " (all equal)";
+  if (rank == 0) s << " (all equal)";
   throw DegenerateInput(s.str());
 }
 
@@ -38,53 +66,95 @@ void write_row(std::ostringstream& s, const PointsView& p, index_t i) {
 template <class Tr>
 [[noreturn]] void fail_duplicate(Tr& tr, const PointsView& samples) {
   std::vector<char> seen(static_cast<std::size_t>(samples.n), 0);
-  for (auto v : tr.finite_vertex_handles()) seen[v->info()] = 1;
+  for (auto v : tr.finite_vertex_handles())
+    if (v->info() < samples.n) seen[v->info()] = 1;
   index_t i = 0;
   while (i < samples.n && seen[i]) ++i;
   const double* p = samples.row(i);
   const index_t j = tr.nearest_vertex(typename Tr::Point(p[0], p[1], p[2]))->info();
   std::ostringstream s;
-  s << "points[" << std::min(i, j) << "] and points[" << std::max(i, j) << "] are equal: ";
-  write_row(s, samples, i);
-  s << "; poles need distinct samples";
+  s << "points[" << std::min(i, j) << "] and points[" << std::max(i, j)
+    << "] are equal: (" << p[0] << ", " << p[1] << ", " << p[2]
+    << "); poles need distinct samples";
   throw InvalidInput(s.str());
 }
 
-/// The poles from a triangulation holding the samples (vertex info = index).
-template <class Tr>
-Poles poles_of(Tr& tr, const PointsView& samples, double box_scale) {
-  const index_t n = samples.n;
-  if (tr.dimension() < 3) fail_rank(samples, tr.dimension());
-  if (static_cast<index_t>(tr.number_of_vertices()) < n) fail_duplicate(tr, samples);
-
-  // The enclosing cube: its corners are vertices n .. n + 7.
+/// The 8 corners of the enclosing cube (see PolesOptions::box_scale).
+std::vector<K::Point_3> box_corners(const PointsView& samples, double box_scale) {
   const CGAL::Bbox_3 box = detail::bounding_box(samples);
   const double mid[3] = {(box.xmin() + box.xmax()) / 2, (box.ymin() + box.ymax()) / 2,
                          (box.zmin() + box.zmax()) / 2};
-  const double diagonal =
-      std::sqrt((box.xmax() - box.xmin()) * (box.xmax() - box.xmin()) +
-                (box.ymax() - box.ymin()) * (box.ymax() - box.ymin()) +
-                (box.zmax() - box.zmin()) * (box.zmax() - box.zmin()));
-  const double half = box_scale * diagonal;
+  const double dx = box.xmax() - box.xmin(), dy = box.ymax() - box.ymin(),
+               dz = box.zmax() - box.zmin();
+  const double half = box_scale * std::sqrt(dx * dx + dy * dy + dz * dz);
+  std::vector<K::Point_3> corners;
+  for (int k = 0; k < 8; ++k)
+    corners.emplace_back(mid[0] + ((k & 1) ? half : -half), mid[1] + ((k & 2) ? half : -half),
+                         mid[2] + ((k & 4) ? half : -half));
+  return corners;
+}
+
+/// The corners first (vertices n .. n + 7: the hull from the start, so no
+/// sample is ever outside it), then the samples by CGAL's range insertion.
+template <class Tr>
+void insert_all(Tr& tr, const PointsView& samples, const std::vector<K::Point_3>& corners) {
   typename Tr::Cell_handle hint;
-  for (int k = 0; k < 8; ++k) {
-    const typename Tr::Point corner(mid[0] + ((k & 1) ? half : -half),
-                                    mid[1] + ((k & 2) ? half : -half),
-                                    mid[2] + ((k & 4) ? half : -half));
-    auto v = tr.insert(corner, hint);
-    v->info() = n + k;
+  for (std::size_t k = 0; k < corners.size(); ++k) {
+    auto v = tr.insert(corners[k], hint);
+    v->info() = samples.n + static_cast<index_t>(k);
     hint = v->cell();
   }
+  detail::insert_points<Tr, 3>(tr, samples, nullptr);
+}
 
-  // Every cell incident to a sample is finite now. One pass computes each
-  // circumcentre (a Voronoi vertex) once; the cell's info becomes its number.
+/// Raises `slot` to `value` (non-negative doubles order as their bit patterns).
+inline void raise_to(std::atomic<std::uint64_t>& slot, std::uint64_t value) {
+  std::uint64_t current = slot.load(std::memory_order_relaxed);
+  while (value > current &&
+         !slot.compare_exchange_weak(current, value, std::memory_order_relaxed)) {
+  }
+}
+
+inline void lower_to(std::atomic<index_t>& slot, index_t value) {
+  index_t current = slot.load(std::memory_order_relaxed);
+  while (value < current &&
+         !slot.compare_exchange_weak(current, value, std::memory_order_relaxed)) {
+  }
+}
+
+inline std::uint64_t bits(double x) {
+  std::uint64_t b;
+  std::memcpy(&b, &x, sizeof b);
+  return b;
+}
+
+/// The poles from the triangulation of the samples and the box corners.
+template <class Tr>
+Poles poles_of(Tr& tr, const PointsView& samples) {
+  const index_t n = samples.n;
+#ifdef POLES_TIMING
+  auto t0_ = std::chrono::steady_clock::now();
+#endif
+  if (static_cast<index_t>(tr.number_of_vertices()) < n + 8) fail_duplicate(tr, samples);
+
+  // Every cell incident to a sample is finite. The cells are numbered (cell
+  // info) and walked in parallel slices; the per-sample maxima are atomic,
+  // ties broken towards the smaller cell number. Pass 1 computes every
+  // circumcentre once and the largest circumradius around each sample (its
+  // distance to its farthest Voronoi vertex).
   std::vector<typename Tr::Cell_handle> cells;
   cells.reserve(tr.tds().number_of_cells());
   for (auto c : tr.finite_cell_handles()) cells.push_back(c);
   const auto m = static_cast<index_t>(cells.size());
+  const int workers = detail::worker_count(m);
   std::vector<double> center(static_cast<std::size_t>(3 * m)), radius(static_cast<std::size_t>(m));
-  std::vector<std::uint8_t> boxed(static_cast<std::size_t>(m));
-  detail::parallel_for(m, detail::worker_count(m), [&](int, index_t begin, index_t end) {
+  std::vector<std::atomic<std::uint64_t>> best(static_cast<std::size_t>(n));
+  std::vector<std::atomic<index_t>> pole(static_cast<std::size_t>(n));
+  for (auto& b : best) b.store(0, std::memory_order_relaxed);
+  for (auto& p : pole) p.store(m, std::memory_order_relaxed);
+  std::vector<index_t> first(static_cast<std::size_t>(n));
+  TICK("setup");
+  detail::parallel_for(m, workers, [&](int, index_t begin, index_t end) {
     for (index_t k = begin; k < end; ++k) {
       const auto c = cells[k];
       // Vertices in index order: the rounded centre does not depend on how the
@@ -97,46 +167,75 @@ Poles poles_of(Tr& tr, const PointsView& samples, double box_scale) {
       center[3 * k + 1] = cc.y();
       center[3 * k + 2] = cc.z();
       radius[k] = std::sqrt(CGAL::squared_distance(cc, p0));
-      boxed[k] = v[3]->info() >= n;
       c->info() = k;
+      const std::uint64_t r = bits(radius[k]);
+      for (int i = 0; i < 4 && v[i]->info() < n; ++i) raise_to(best[v[i]->info()], r);
     }
   });
-
-  // First pole: the incident cell of largest circumradius (the distance from
-  // a sample to the circumcentres of its cells).
-  std::vector<index_t> first(static_cast<std::size_t>(n), -1), second(static_cast<std::size_t>(n), -1);
-  for (index_t k = 0; k < m; ++k) {
-    const auto c = cells[k];
-    for (int i = 0; i < 4; ++i) {
-      const index_t s = c->vertex(i)->info();
-      if (s < n && (first[s] < 0 || radius[k] > radius[first[s]])) first[s] = k;
+  TICK("centres");
+  // Pass 2: the first pole is the (first) cell of that radius.
+  detail::parallel_for(m, workers, [&](int, index_t begin, index_t end) {
+    for (index_t k = begin; k < end; ++k) {
+      const auto c = cells[k];
+      const std::uint64_t r = bits(radius[k]);
+      for (int i = 0; i < 4; ++i) {
+        const index_t s = c->vertex(i)->info();
+        if (s < n && best[s].load(std::memory_order_relaxed) == r) lower_to(pole[s], k);
+      }
     }
-  }
-  // Second pole: the largest on the other side of the sample from the first.
-  index_t missing = 0;
-  for (index_t k = 0; k < m; ++k) {
-    const auto c = cells[k];
-    const double* v = center.data() + 3 * k;
-    for (int i = 0; i < 4; ++i) {
-      const index_t s = c->vertex(i)->info();
-      if (s >= n || (second[s] >= 0 && radius[k] <= radius[second[s]])) continue;
-      const double* x = samples.row(s);
-      const double* p1 = center.data() + 3 * first[s];
-      const double dot = (v[0] - x[0]) * (p1[0] - x[0]) + (v[1] - x[1]) * (p1[1] - x[1]) +
-                         (v[2] - x[2]) * (p1[2] - x[2]);
-      if (dot < 0) second[s] = k;
-    }
-  }
-  std::vector<char> lacking(static_cast<std::size_t>(n), 0);
+  });
   for (index_t s = 0; s < n; ++s) {
-    lacking[s] = second[s] < 0;
-    missing += lacking[s];
+    first[s] = pole[s].load(std::memory_order_relaxed);
+    best[s].store(0, std::memory_order_relaxed);
+    pole[s].store(m, std::memory_order_relaxed);
   }
+  TICK("first");
+  // Passes 3 and 4: the same for the second pole, among the Voronoi vertices
+  // v of the sample s with (v - s).(p1 - s) < 0.
+  const auto far_side = [&](index_t s, index_t k) {
+    const double* x = samples.row(s);
+    const double* v = center.data() + 3 * k;
+    const double* p1 = center.data() + 3 * first[s];
+    return (v[0] - x[0]) * (p1[0] - x[0]) + (v[1] - x[1]) * (p1[1] - x[1]) +
+               (v[2] - x[2]) * (p1[2] - x[2]) <
+           0;
+  };
+  detail::parallel_for(m, workers, [&](int, index_t begin, index_t end) {
+    for (index_t k = begin; k < end; ++k) {
+      const auto c = cells[k];
+      const std::uint64_t r = bits(radius[k]);
+      for (int i = 0; i < 4; ++i) {
+        const index_t s = c->vertex(i)->info();
+        if (s < n && r > best[s].load(std::memory_order_relaxed) && far_side(s, k))
+          raise_to(best[s], r);
+      }
+    }
+  });
+  detail::parallel_for(m, workers, [&](int, index_t begin, index_t end) {
+    for (index_t k = begin; k < end; ++k) {
+      const auto c = cells[k];
+      const std::uint64_t r = bits(radius[k]);
+      for (int i = 0; i < 4; ++i) {
+        const index_t s = c->vertex(i)->info();
+        if (s < n && best[s].load(std::memory_order_relaxed) == r && far_side(s, k))
+          lower_to(pole[s], k);
+      }
+    }
+  });
+  std::vector<index_t> second(static_cast<std::size_t>(n));
+  index_t missing = 0;
+  for (index_t s = 0; s < n; ++s) {
+    second[s] = pole[s].load(std::memory_order_relaxed);
+    missing += second[s] == m;
+  }
+  TICK("second");
   if (missing > 0) {
     // Rounded circumcentres can leave a sample with no Voronoi vertex strictly
     // on the far side (exactly, there always is one: the sample is inside its
     // bounded cell): take the vertex of smallest cosine to the first pole.
-    std::vector<double> best(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
+    std::vector<double> cosine(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
+    std::vector<char> lacking(static_cast<std::size_t>(n));
+    for (index_t s = 0; s < n; ++s) lacking[s] = second[s] == m;
     for (index_t k = 0; k < m; ++k) {
       const auto c = cells[k];
       const double* v = center.data() + 3 * k;
@@ -147,17 +246,17 @@ Poles poles_of(Tr& tr, const PointsView& samples, double box_scale) {
         const double* p1 = center.data() + 3 * first[s];
         const double d[3] = {v[0] - x[0], v[1] - x[1], v[2] - x[2]};
         const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-        const double cosine =
+        const double cos =
             len > 0 ? (d[0] * (p1[0] - x[0]) + d[1] * (p1[1] - x[1]) + d[2] * (p1[2] - x[2])) / len
                     : 0.0;
-        if (cosine < best[s]) {
+        if (cos < cosine[s]) {
+          cosine[s] = cos;
           second[s] = k;
-          best[s] = cosine;
         }
       }
     }
     for (index_t s = 0; s < n; ++s)
-      if (second[s] < 0) second[s] = first[s];  // a cell of one Voronoi vertex: impossible
+      if (second[s] == m) second[s] = first[s];  // a cell of one Voronoi vertex: impossible
   }
 
   // Keep the Voronoi vertices that are poles, in cell order.
@@ -176,13 +275,17 @@ Poles poles_of(Tr& tr, const PointsView& samples, double box_scale) {
     if (j < 0) continue;
     for (int c = 0; c < 3; ++c) out.centers[3 * j + c] = center[3 * k + c];
     out.radii[j] = radius[k];
-    out.from_box[j] = boxed[k];
+    const auto c = cells[k];
+    bool boxed = false;
+    for (int i = 0; i < 4; ++i) boxed = boxed || c->vertex(i)->info() >= n;
+    out.from_box[j] = boxed;
   }
   out.sample_poles.resize(static_cast<std::size_t>(2 * n));
   for (index_t s = 0; s < n; ++s) {
     out.sample_poles[2 * s] = number[first[s]];
     out.sample_poles[2 * s + 1] = number[second[s]];
   }
+  TICK("compact");
   return out;
 }
 
@@ -198,9 +301,22 @@ Poles poles(const PointsView& samples, const PolesOptions& options) {
     throw InvalidInput(s.str());
   }
   const int threads = detail::triangulation_threads(samples.n, options.threads);
-  return detail::with_triangulation_3<detail::Delaunay3, detail::Delaunay3Parallel>(
-      samples, nullptr, threads,
-      [&](auto& tr) { return poles_of(tr, samples, options.box_scale); });
+  const int rank = affine_rank(samples);
+  if (rank < 3) fail_rank(samples, rank);
+  const auto corners = box_corners(samples, options.box_scale);
+#ifdef CGAL_LINKED_WITH_TBB
+  if (threads > 1) {
+    // The lock grid covers the samples; the corners clamp to its border cells.
+    detail::Delaunay3Parallel::Lock_data_structure locks(detail::bounding_box(samples), 50);
+    detail::Delaunay3Parallel tr(&locks);
+    tbb::task_arena arena(threads);
+    arena.execute([&] { insert_all(tr, samples, corners); });
+    return poles_of(tr, samples);
+  }
+#endif
+  detail::Delaunay3 tr;
+  insert_all(tr, samples, corners);
+  return poles_of(tr, samples);
 }
 
 }  // namespace shapequery

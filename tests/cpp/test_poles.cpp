@@ -10,8 +10,9 @@ using namespace shapequery;
 
 namespace {
 
-/// n points on a torus (R = 1, r = 0.35), angles uniform (not area-uniform).
-std::vector<double> torus(index_t n, unsigned seed) {
+/// n points on a torus (R = 1, r = 0.35), angles uniform (not area-uniform);
+/// their outward normals in `normals` if given.
+std::vector<double> torus(index_t n, unsigned seed, std::vector<double>* normals = nullptr) {
   std::mt19937_64 g(seed);
   std::uniform_real_distribution<double> u(0, 2 * M_PI);
   std::vector<double> p;
@@ -19,6 +20,7 @@ std::vector<double> torus(index_t n, unsigned seed) {
     const double a = u(g), b = u(g);
     p.insert(p.end(), {(1 + 0.35 * std::cos(b)) * std::cos(a), (1 + 0.35 * std::cos(b)) * std::sin(a),
                        0.35 * std::sin(b)});
+    if (normals) normals->insert(normals->end(), {std::cos(b) * std::cos(a), std::cos(b) * std::sin(a), std::sin(b)});
   }
   return p;
 }
@@ -31,8 +33,9 @@ double dist(const double* a, const double* b) {
 }  // namespace
 
 TEST_CASE("poles: empty polar balls, radii are distances, poles on opposite sides") {
-  const index_t n = 400;
-  const auto s = torus(n, 3);
+  const index_t n = 3000;
+  std::vector<double> normal;
+  const auto s = torus(n, 3, &normal);
   const Poles p = poles(points_view(s.data(), n), {1});
   REQUIRE(p.n_samples == n);
   REQUIRE(p.sample_poles.size() == static_cast<std::size_t>(2 * n));
@@ -59,7 +62,10 @@ TEST_CASE("poles: empty polar balls, radii are distances, poles on opposite side
   // the inner pole of each sample lies near the core circle, its radius near 0.35
   for (index_t i = 0; i < n; ++i) {
     const index_t b = p.sample_poles[2 * i + 1], a = p.sample_poles[2 * i];
-    const index_t inner = p.radii[b] < 0.5 ? b : a;
+    const double* x = s.data() + 3 * i;
+    double side = 0;
+    for (int k = 0; k < 3; ++k) side += (p.centers[3 * a + k] - x[k]) * normal[3 * i + k];
+    const index_t inner = side < 0 ? a : b;
     const double* c = p.centers.data() + 3 * inner;
     CHECK(std::hypot(std::hypot(c[0], c[1]) - 1, c[2]) < 0.05);
     CHECK(p.from_box[inner] == 0);
