@@ -13,21 +13,6 @@
 #include "detail/parallel.hpp"
 #include "detail/vertex_groups.hpp"
 #include "shapequery/error.hpp"
-#ifdef POLES_TIMING
-#include <chrono>
-#include <cstdio>
-#define TICK(name)                                                                         \
-  do {                                                                                     \
-    auto now_ = std::chrono::steady_clock::now();                                          \
-    std::fprintf(stderr, "%-10s %.3f\n", name,                                             \
-                 std::chrono::duration<double>(now_ - t0_).count());                       \
-    t0_ = now_;                                                                            \
-  } while (0)
-#else
-#define TICK(name) \
-  do {             \
-  } while (0)
-#endif
 
 namespace shapequery {
 
@@ -132,10 +117,24 @@ inline std::uint64_t bits(double x) {
 template <class Tr>
 Poles poles_of(Tr& tr, const PointsView& samples) {
   const index_t n = samples.n;
-#ifdef POLES_TIMING
-  auto t0_ = std::chrono::steady_clock::now();
-#endif
   if (static_cast<index_t>(tr.number_of_vertices()) < n + 8) fail_duplicate(tr, samples);
+  // Samples renumbered in the container's order (the spatially sorted
+  // insertion order): the per-sample arrays below are then read in nearly the
+  // order the cells are, not at random. input[r] is sample r's input index.
+  std::vector<index_t> input(static_cast<std::size_t>(n));
+  std::vector<double> x(static_cast<std::size_t>(3 * n));
+  {
+    index_t r = 0;
+    for (auto v : tr.finite_vertex_handles()) {
+      if (v->info() >= n) continue;  // a box corner keeps its number
+      input[r] = v->info();
+      const auto& p = v->point();
+      x[3 * r] = p.x();
+      x[3 * r + 1] = p.y();
+      x[3 * r + 2] = p.z();
+      v->info() = r++;
+    }
+  }
 
   // Every cell incident to a sample is finite. The cells are numbered (cell
   // info) and walked in parallel slices; the per-sample maxima are atomic,
@@ -153,14 +152,16 @@ Poles poles_of(Tr& tr, const PointsView& samples) {
   for (auto& b : best) b.store(0, std::memory_order_relaxed);
   for (auto& p : pole) p.store(m, std::memory_order_relaxed);
   std::vector<index_t> first(static_cast<std::size_t>(n));
-  TICK("setup");
   detail::parallel_for(m, workers, [&](int, index_t begin, index_t end) {
     for (index_t k = begin; k < end; ++k) {
       const auto c = cells[k];
       // Vertices in index order: the rounded centre does not depend on how the
       // cell happens to list them (nor, then, on the thread count).
       typename Tr::Vertex_handle v[4] = {c->vertex(0), c->vertex(1), c->vertex(2), c->vertex(3)};
-      std::sort(v, v + 4, [](auto a, auto b) { return a->info() < b->info(); });
+      const auto key = [&](typename Tr::Vertex_handle h) {
+        return h->info() < n ? input[h->info()] : h->info();
+      };
+      std::sort(v, v + 4, [&](auto a, auto b) { return key(a) < key(b); });
       const auto& p0 = v[0]->point();
       const auto cc = CGAL::circumcenter(p0, v[1]->point(), v[2]->point(), v[3]->point());
       center[3 * k] = cc.x();
@@ -172,7 +173,6 @@ Poles poles_of(Tr& tr, const PointsView& samples) {
       for (int i = 0; i < 4 && v[i]->info() < n; ++i) raise_to(best[v[i]->info()], r);
     }
   });
-  TICK("centres");
   // Pass 2: the first pole is the (first) cell of that radius.
   detail::parallel_for(m, workers, [&](int, index_t begin, index_t end) {
     for (index_t k = begin; k < end; ++k) {
@@ -189,16 +189,16 @@ Poles poles_of(Tr& tr, const PointsView& samples) {
     best[s].store(0, std::memory_order_relaxed);
     pole[s].store(m, std::memory_order_relaxed);
   }
-  TICK("first");
   // Passes 3 and 4: the same for the second pole, among the Voronoi vertices
   // v of the sample s with (v - s).(p1 - s) < 0.
+  std::vector<double> axis(static_cast<std::size_t>(3 * n));  // p1 - s
+  for (index_t s = 0; s < n; ++s)
+    for (int c = 0; c < 3; ++c) axis[3 * s + c] = center[3 * first[s] + c] - x[3 * s + c];
   const auto far_side = [&](index_t s, index_t k) {
-    const double* x = samples.row(s);
+    const double* q = x.data() + 3 * s;
     const double* v = center.data() + 3 * k;
-    const double* p1 = center.data() + 3 * first[s];
-    return (v[0] - x[0]) * (p1[0] - x[0]) + (v[1] - x[1]) * (p1[1] - x[1]) +
-               (v[2] - x[2]) * (p1[2] - x[2]) <
-           0;
+    const double* a = axis.data() + 3 * s;
+    return (v[0] - q[0]) * a[0] + (v[1] - q[1]) * a[1] + (v[2] - q[2]) * a[2] < 0;
   };
   detail::parallel_for(m, workers, [&](int, index_t begin, index_t end) {
     for (index_t k = begin; k < end; ++k) {
@@ -228,7 +228,6 @@ Poles poles_of(Tr& tr, const PointsView& samples) {
     second[s] = pole[s].load(std::memory_order_relaxed);
     missing += second[s] == m;
   }
-  TICK("second");
   if (missing > 0) {
     // Rounded circumcentres can leave a sample with no Voronoi vertex strictly
     // on the far side (exactly, there always is one: the sample is inside its
@@ -242,13 +241,11 @@ Poles poles_of(Tr& tr, const PointsView& samples) {
       for (int i = 0; i < 4; ++i) {
         const index_t s = c->vertex(i)->info();
         if (s >= n || !lacking[s] || k == first[s]) continue;
-        const double* x = samples.row(s);
-        const double* p1 = center.data() + 3 * first[s];
-        const double d[3] = {v[0] - x[0], v[1] - x[1], v[2] - x[2]};
+        const double* q = x.data() + 3 * s;
+        const double* a = axis.data() + 3 * s;
+        const double d[3] = {v[0] - q[0], v[1] - q[1], v[2] - q[2]};
         const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-        const double cos =
-            len > 0 ? (d[0] * (p1[0] - x[0]) + d[1] * (p1[1] - x[1]) + d[2] * (p1[2] - x[2])) / len
-                    : 0.0;
+        const double cos = len > 0 ? (d[0] * a[0] + d[1] * a[1] + d[2] * a[2]) / len : 0.0;
         if (cos < cosine[s]) {
           cosine[s] = cos;
           second[s] = k;
@@ -282,10 +279,9 @@ Poles poles_of(Tr& tr, const PointsView& samples) {
   }
   out.sample_poles.resize(static_cast<std::size_t>(2 * n));
   for (index_t s = 0; s < n; ++s) {
-    out.sample_poles[2 * s] = number[first[s]];
-    out.sample_poles[2 * s + 1] = number[second[s]];
+    out.sample_poles[2 * input[s]] = number[first[s]];
+    out.sample_poles[2 * input[s] + 1] = number[second[s]];
   }
-  TICK("compact");
   return out;
 }
 

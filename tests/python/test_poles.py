@@ -274,3 +274,19 @@ def test_bad_box_scale(bad):
 def test_bad_threads():
     with pytest.raises(sq.InvalidInputError, match="threads"):
         sq.poles(np.random.default_rng(0).random((30, 3)), threads=-1)
+
+
+def test_worker_count_and_python_threads_do_not_change_the_poles(monkeypatch):
+    from concurrent.futures import ThreadPoolExecutor
+
+    s, _ = torus_samples(30000, 21)  # about 190000 cells: several workers per pass
+    results = {}
+    for workers in ("1", "3"):
+        monkeypatch.setenv("SHAPEQUERY_NUM_THREADS", workers)
+        results[workers] = sq.poles(s, threads=1)
+    a, b = results["1"], results["3"]
+    for field in ("centers", "radii", "sample_poles", "from_box"):
+        np.testing.assert_array_equal(getattr(a, field), getattr(b, field), err_msg=field)
+    with ThreadPoolExecutor(max_workers=3) as pool:
+        for p in pool.map(lambda _: sq.poles(s[:5000], threads=1), range(3)):
+            np.testing.assert_array_equal(p.sample_poles, sq.poles(s[:5000], threads=1).sample_poles)
