@@ -159,8 +159,8 @@ def main(argv: list[str] | None = None) -> int:
     for n in sizes:
         points = torus_samples(n)
         for t in threads:
-            td, _ = best_of(lambda: sq.delaunay(points, threads=t), args.repeat)
-            tp, poles = best_of(lambda: sq.poles(points, threads=t), args.repeat)
+            td, _ = best_of(lambda p=points, t=t: sq.delaunay(p, threads=t), args.repeat)
+            tp, poles = best_of(lambda p=points, t=t: sq.poles(p, threads=t), args.repeat)
             row = {"n": n, "threads": t, "delaunay": td, "poles": tp, "ratio": tp / td,
                    "n_poles": len(poles), "load": loadavg()}
             rows.append(row)
@@ -170,7 +170,7 @@ def main(argv: list[str] | None = None) -> int:
                 targets.append((f"poles within {TARGET}x of delaunay, n={n}, threads={t}",
                                 tp <= TARGET * td))
         if have_scipy and n <= args.scipy_max:
-            ts, (r1, r2) = best_of(lambda: scipy_poles(points), args.repeat)
+            ts, (r1, r2) = best_of(lambda p=points: scipy_poles(p), args.repeat)
             ours = sq.poles(points, threads=1)
             agree = bool(np.allclose(r1, ours.first_radius, rtol=1e-6)
                          and np.allclose(r2, ours.second_radius, rtol=1e-6))

@@ -288,5 +288,6 @@ def test_worker_count_and_python_threads_do_not_change_the_poles(monkeypatch):
     for field in ("centers", "radii", "sample_poles", "from_box"):
         np.testing.assert_array_equal(getattr(a, field), getattr(b, field), err_msg=field)
     with ThreadPoolExecutor(max_workers=3) as pool:
+        serial = sq.poles(s[:5000], threads=1)
         for p in pool.map(lambda _: sq.poles(s[:5000], threads=1), range(3)):
-            np.testing.assert_array_equal(p.sample_poles, sq.poles(s[:5000], threads=1).sample_poles)
+            np.testing.assert_array_equal(p.sample_poles, serial.sample_poles)
