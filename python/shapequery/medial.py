@@ -199,6 +199,8 @@ def _check_poles(p: np.ndarray, value: Any) -> Poles:
     if value.sample_poles.shape != (len(p), 2):
         raise InvalidInputError(
             f"poles are of {value.sample_poles.shape[0]} samples, but points has {len(p)} rows")
+    if value.points is not p and not np.array_equal(value.points, p):
+        raise InvalidInputError("poles were computed for other points than these")
     return value
 
 

@@ -132,6 +132,8 @@ def test_bad_arguments():
     other = sq.poles(s[:50])
     with pytest.raises(sq.InvalidInputError, match="poles are of 50 samples"):
         sq.polar_balls(s, normals=n, poles=other)
+    with pytest.raises(sq.InvalidInputError, match="computed for other points"):
+        sq.polar_balls(s[::-1], normals=n, poles=sq.poles(s))
     with pytest.raises(sq.NotClosedError):
         open_mesh = sq.Mesh(ball.vertices, ball.faces[1:])
         sq.polar_balls(s, mesh=open_mesh)  # contains() needs a closed mesh
