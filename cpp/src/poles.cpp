@@ -79,17 +79,15 @@ std::vector<K::Point_3> box_corners(const PointsView& samples, double box_scale)
   return corners;
 }
 
-/// The corners first (vertices n .. n + 7: the hull from the start, so no
-/// sample is ever outside it), then the samples by CGAL's range insertion.
+/// Inserts the corners as vertices n .. n + 7.
 template <class Tr>
-void insert_all(Tr& tr, const PointsView& samples, const std::vector<K::Point_3>& corners) {
+void insert_corners(Tr& tr, const PointsView& samples, const std::vector<K::Point_3>& corners) {
   typename Tr::Cell_handle hint;
   for (std::size_t k = 0; k < corners.size(); ++k) {
     auto v = tr.insert(corners[k], hint);
     v->info() = samples.n + static_cast<index_t>(k);
     hint = v->cell();
   }
-  detail::insert_points<Tr, 3>(tr, samples, nullptr);
 }
 
 /// Raises `slot` to `value` (non-negative doubles order as their bit patterns).
@@ -302,16 +300,23 @@ Poles poles(const PointsView& samples, const PolesOptions& options) {
   const auto corners = box_corners(samples, options.box_scale);
 #ifdef CGAL_LINKED_WITH_TBB
   if (threads > 1) {
-    // The lock grid covers the samples; the corners clamp to its border cells.
+    // The samples first, in parallel, then the corners: with the corners in
+    // first, every insertion near the hull would lock the lock grid's corner
+    // cells (where the corners clamp to) and the threads would mostly wait.
     detail::Delaunay3Parallel::Lock_data_structure locks(detail::bounding_box(samples), 50);
     detail::Delaunay3Parallel tr(&locks);
     tbb::task_arena arena(threads);
-    arena.execute([&] { insert_all(tr, samples, corners); });
+    arena.execute([&] { detail::insert_points<detail::Delaunay3Parallel, 3>(tr, samples, nullptr); });
+    insert_corners(tr, samples, corners);
     return poles_of(tr, samples);
   }
 #endif
+  // Sequentially the corners first: they are the hull from the start, so no
+  // sample is outside it, and no corner has to see the whole hull (and every
+  // flat cell's huge circumsphere) of the samples.
   detail::Delaunay3 tr;
-  insert_all(tr, samples, corners);
+  insert_corners(tr, samples, corners);
+  detail::insert_points<detail::Delaunay3, 3>(tr, samples, nullptr);
   return poles_of(tr, samples);
 }
 
