@@ -37,15 +37,19 @@ REPO = Path(__file__).resolve().parent.parent
 TARGET = 1.3
 
 
-def best_of(fn: Callable[[], Any], repeat: int) -> tuple[float, Any]:
-    best, result = float("inf"), None
+def best_of(fn: Callable[[], Any], repeat: int) -> tuple[float, float, Any]:
+    """Best wall time of `repeat` calls, the process CPU time of that call, the result.
+    (CPU time is the steadier figure on a busy machine for sequential runs.)"""
+    best, cpu, result = float("inf"), float("inf"), None
     for _ in range(repeat):
         result = None
         gc.collect()
-        start = time.perf_counter()
+        start, cstart = time.perf_counter(), time.process_time()
         result = fn()
-        best = min(best, time.perf_counter() - start)
-    return best, result
+        wall, c = time.perf_counter() - start, time.process_time() - cstart
+        if wall < best:
+            best, cpu = wall, c
+    return best, cpu, result
 
 
 def torus_samples(n: int, seed: int = 1, major: float = 1.0, minor: float = 0.35,
@@ -159,18 +163,20 @@ def main(argv: list[str] | None = None) -> int:
     for n in sizes:
         points = torus_samples(n)
         for t in threads:
-            td, _ = best_of(lambda p=points, t=t: sq.delaunay(p, threads=t), args.repeat)
-            tp, poles = best_of(lambda p=points, t=t: sq.poles(p, threads=t), args.repeat)
+            td, cd, _ = best_of(lambda p=points, t=t: sq.delaunay(p, threads=t), args.repeat)
+            tp, cp, poles = best_of(lambda p=points, t=t: sq.poles(p, threads=t), args.repeat)
             row = {"n": n, "threads": t, "delaunay": td, "poles": tp, "ratio": tp / td,
+                   "delaunay_cpu": cd, "poles_cpu": cp, "cpu_ratio": cp / cd,
                    "n_poles": len(poles), "load": loadavg()}
             rows.append(row)
             print(f"n={n:>8} threads={t}: delaunay {td:8.3f} s  poles {tp:8.3f} s  "
-                  f"poles/delaunay {tp / td:5.2f}  ({len(poles)} poles, load {row['load']})")
+                  f"poles/delaunay {tp / td:5.2f}  (CPU {cd:.3f} / {cp:.3f} s: {cp / cd:4.2f})"
+                  f"  {len(poles)} poles, load {row['load']}")
             if n >= 100_000:
                 targets.append((f"poles within {TARGET}x of delaunay, n={n}, threads={t}",
                                 tp <= TARGET * td))
         if have_scipy and n <= args.scipy_max:
-            ts, (r1, r2) = best_of(lambda p=points: scipy_poles(p), args.repeat)
+            ts, _, (r1, r2) = best_of(lambda p=points: scipy_poles(p), args.repeat)
             ours = sq.poles(points, threads=1)
             agree = bool(np.allclose(r1, ours.first_radius, rtol=1e-6)
                          and np.allclose(r2, ours.second_radius, rtol=1e-6))
