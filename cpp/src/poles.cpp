@@ -167,6 +167,7 @@ Poles poles_of(Tr& tr, const PointsView& samples) {
       center[3 * k + 2] = cc.z();
       radius[k] = std::sqrt(CGAL::squared_distance(cc, p0));
       c->info() = k;
+      if (!std::isfinite(radius[k])) continue;  // a nearly flat cell, rounded to infinity
       const std::uint64_t r = bits(radius[k]);
       for (int i = 0; i < 4 && v[i]->info() < n; ++i) raise_to(best[v[i]->info()], r);
     }
@@ -184,6 +185,9 @@ Poles poles_of(Tr& tr, const PointsView& samples) {
   });
   for (index_t s = 0; s < n; ++s) {
     first[s] = pole[s].load(std::memory_order_relaxed);
+    if (first[s] == m)
+      throw Error("poles: every Voronoi vertex of points[" + std::to_string(input[s]) +
+                  "] rounds to infinity");
     best[s].store(0, std::memory_order_relaxed);
     pole[s].store(m, std::memory_order_relaxed);
   }
@@ -204,7 +208,8 @@ Poles poles_of(Tr& tr, const PointsView& samples) {
       const std::uint64_t r = bits(radius[k]);
       for (int i = 0; i < 4; ++i) {
         const index_t s = c->vertex(i)->info();
-        if (s < n && r > best[s].load(std::memory_order_relaxed) && far_side(s, k))
+        if (s < n && r > best[s].load(std::memory_order_relaxed) && std::isfinite(radius[k]) &&
+            far_side(s, k))
           raise_to(best[s], r);
       }
     }
