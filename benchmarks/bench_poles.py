@@ -15,7 +15,8 @@ Prints the times, the ratios, and PASS/FAIL lines for the target:
 * poles within 1.3x of delaunay() on the same points, at 10^5 and 10^6 samples
   (each thread count).
 
-Each figure is the best of ``--repeat`` calls. See benchmarks/README.md.
+Each figure is the best of ``--repeat`` calls after ``--warmup`` untimed ones. See
+benchmarks/README.md.
 """
 
 from __future__ import annotations
@@ -135,6 +136,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--threads", default=None,
                     help="thread counts (default: 1 and the core count)")
     ap.add_argument("--repeat", type=int, default=1)
+    ap.add_argument("--warmup", type=int, default=1, help="untimed calls before timing")
     ap.add_argument("--peers", default="scipy", help="'scipy' or '' for none")
     ap.add_argument("--scipy-max", type=float, default=1e5)
     ap.add_argument("--json", help="write all figures here")
@@ -163,6 +165,9 @@ def main(argv: list[str] | None = None) -> int:
     for n in sizes:
         points = torus_samples(n)
         for t in threads:
+            for _ in range(args.warmup):  # first calls pay the page faults of fresh memory
+                sq.delaunay(points, threads=t)
+                sq.poles(points, threads=t)
             td, cd, _ = best_of(lambda p=points, t=t: sq.delaunay(p, threads=t), args.repeat)
             tp, cp, poles = best_of(lambda p=points, t=t: sq.poles(p, threads=t), args.repeat)
             row = {"n": n, "threads": t, "delaunay": td, "poles": tp, "ratio": tp / td,
