@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['BoundaryRule', 'BoxMethod', 'CentroidMethod', 'Closure', 'HullMethod', 'InsideMethod', 'NormalWeighting', 'SphereMethod', 'VertexArea', 'aabb', 'angle_deficits', 'bounding_cylinder', 'bounding_sphere', 'centroid', 'check_mesh', 'contains', 'convex_hull', 'delaunay', 'face_areas', 'face_normals', 'gaussian_curvature', 'in_convex_hull', 'locate', 'mass_properties', 'minimal_enclosing_ball', 'minimal_enclosing_ball_of_balls', 'minimal_enclosing_circle', 'oriented_bounding_box', 'power_diagram', 'regular_triangulation', 'topology', 'vertex_areas', 'vertex_normals', 'voronoi', 'winding_number']
+__all__: list[str] = ['BoundaryRule', 'BoxMethod', 'CentroidMethod', 'Closure', 'HullMethod', 'InsideMethod', 'NormalWeighting', 'SphereMethod', 'VertexArea', 'aabb', 'angle_deficits', 'bounding_cylinder', 'bounding_sphere', 'centroid', 'check_mesh', 'contains', 'convex_hull', 'delaunay', 'face_areas', 'face_normals', 'gaussian_curvature', 'in_convex_hull', 'locate', 'mass_properties', 'minimal_enclosing_ball', 'minimal_enclosing_ball_of_balls', 'minimal_enclosing_circle', 'oriented_bounding_box', 'power_crust', 'power_diagram', 'regular_triangulation', 'topology', 'vertex_areas', 'vertex_normals', 'voronoi', 'winding_number']
 class NormalWeighting:
     """
     Members:
@@ -473,6 +473,8 @@ def minimal_enclosing_ball_of_balls(centers: numpy.typing.NDArray[numpy.float64]
 def minimal_enclosing_circle(points: numpy.typing.NDArray[numpy.float64]) -> tuple[typing.Annotated[list[float], "FixedSize(2)"], float, numpy.typing.NDArray[numpy.int64]]:
     ...
 def oriented_bounding_box(points: numpy.typing.NDArray[numpy.float64], method: BoxMethod) -> tuple[typing.Annotated[list[float], "FixedSize(3)"], numpy.typing.NDArray[numpy.float64], typing.Annotated[list[float], "FixedSize(3)"], float]:
+    ...
+def power_crust(samples: numpy.typing.NDArray[numpy.float64], centers: numpy.typing.NDArray[numpy.float64], radii: numpy.typing.NDArray[numpy.float64], sample_poles: numpy.typing.NDArray[numpy.int64], from_box: numpy.typing.NDArray[numpy.uint8] | None, labels: numpy.typing.NDArray[numpy.int8] | None, threads: typing.SupportsInt | typing.SupportsIndex, deep_intersection: typing.SupportsFloat | typing.SupportsIndex, box_margin: typing.SupportsFloat | typing.SupportsIndex, crust: bool) -> dict:
     ...
 def power_diagram(points: numpy.typing.NDArray[numpy.float64], weights: numpy.typing.NDArray[numpy.float64], threads: typing.SupportsInt | typing.SupportsIndex, lo: numpy.typing.NDArray[numpy.float64] | None, hi: numpy.typing.NDArray[numpy.float64] | None, halfspaces: numpy.typing.NDArray[numpy.float64] | None) -> dict:
     ...

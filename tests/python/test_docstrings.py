@@ -19,6 +19,7 @@ MODULES = [
     "shapequery.bounds",
     "shapequery.diagrams",
     "shapequery._shapes",
+    "shapequery.crust",
 ]
 
 

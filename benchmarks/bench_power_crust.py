@@ -1,0 +1,165 @@
+#!/usr/bin/env python
+"""Benchmark the power crust: pole labeling, crust and power shape, against their floor.
+
+    python benchmarks/bench_power_crust.py [--sizes 1e4,1e5] [--mesh libigl/bunny.off]
+                                           [--threads 1] [--repeat 1] [--json OUT]
+
+On noisy area-uniform samples of a torus and of a real mesh's surface (each size of
+``--sizes``), in one run: ``poles`` (part of the pipeline, for scale), then on those
+poles ``regular_triangulation`` (the floor: every labeling and crust needs it),
+``power_diagram`` (what ``power_crust`` builds on: the triangulation plus its
+ridges), ``label_poles`` and ``power_crust`` (labels, crust and power shape from one
+triangulation). Prints the times, the ratios to the floor, the crust's topology and
+the label agreement with the point-in-mesh test (for the real mesh). No other
+library labels poles: powercrust (the C program) is measured end to end by
+``bench_medial_axis.py``. See benchmarks/README.md.
+"""
+
+from __future__ import annotations
+
+import argparse
+import gc
+import json
+import os
+import platform
+import sys
+import time
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+
+REPO = Path(__file__).resolve().parent.parent
+DATA = REPO.parent / "shared" / "data" / "meshes"
+
+
+def best_of(fn: Callable[[], Any], repeat: int) -> tuple[float, Any]:
+    best, result = float("inf"), None
+    for _ in range(repeat):
+        result = None
+        gc.collect()
+        start = time.perf_counter()
+        result = fn()
+        best = min(best, time.perf_counter() - start)
+    return best, result
+
+
+def torus_samples(n: int, seed: int = 1, major: float = 1.0, minor: float = 0.35,
+                  noise: float = 1e-3) -> np.ndarray:
+    """Area-uniform torus samples with Gaussian noise of ``noise * minor``."""
+    rng = np.random.default_rng(seed)
+    out, count = [], 0
+    while count < n:
+        u = rng.random(2 * n) * 2 * np.pi
+        v = rng.random(2 * n) * 2 * np.pi
+        keep = rng.random(2 * n) < (major + minor * np.cos(v)) / (major + minor)
+        u, v = u[keep], v[keep]
+        ring = major + minor * np.cos(v)
+        out.append(np.column_stack([ring * np.cos(u), ring * np.sin(u), minor * np.sin(v)]))
+        count += len(u)
+    p = np.concatenate(out)[:n]
+    return p + rng.normal(scale=noise * minor, size=p.shape)
+
+
+def mesh_samples(vertices: np.ndarray, triangles: np.ndarray, n: int, seed: int = 2,
+                 noise: float = 1e-4) -> np.ndarray:
+    """Area-uniform samples of a triangle mesh, noise relative to its diagonal."""
+    rng = np.random.default_rng(seed)
+    a, b, c = (vertices[triangles[:, i]] for i in range(3))
+    area = 0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1)
+    f = rng.choice(len(triangles), size=n, p=area / area.sum())
+    r1, r2 = rng.random((2, n))
+    s = np.sqrt(r1)[:, None]
+    p = (1 - s) * a[f] + s * (1 - r2[:, None]) * b[f] + s * r2[:, None] * c[f]
+    diag = np.linalg.norm(vertices.max(0) - vertices.min(0))
+    return p + rng.normal(scale=noise * diag, size=p.shape)
+
+
+def loadavg() -> str:
+    try:
+        return " ".join(f"{x:.2f}" for x in os.getloadavg())
+    except OSError:
+        return "?"
+
+
+def run(sq: Any, name: str, samples: np.ndarray, mesh: Any, threads: int | None,
+        repeat: int) -> dict:
+    row: dict[str, Any] = {"dataset": name, "n": len(samples), "load": loadavg()}
+    t_poles, poles = best_of(lambda: sq.poles(samples, threads=threads), repeat)
+    used = np.unique(poles.sample_poles)
+    centers, weights = poles.centers[used], poles.radii[used] ** 2
+    row["poles"] = t_poles
+    row["n_poles"] = len(used)
+    row["regular_triangulation"], _ = best_of(
+        lambda: sq.regular_triangulation(centers, weights, threads=threads), repeat)
+    row["power_diagram"], _ = best_of(
+        lambda: sq.power_diagram(centers, weights, threads=threads), repeat)
+    row["label_poles"], labels = best_of(
+        lambda: sq.label_poles(samples, poles, threads=threads), repeat)
+    row["power_crust"], pc = best_of(
+        lambda: sq.power_crust(samples, poles=poles, threads=threads), repeat)
+    t = sq.topology(pc.mesh)
+    row.update(crust_faces=pc.mesh.n_faces, closed=bool(t.is_closed), genus=t.genus,
+               n_unlabeled=labels.n_unlabeled, power_shape_chi=pc.power_shape.euler_characteristic)
+    if mesh is not None:
+        inside = sq.contains(mesh, poles.centers[used])
+        oracle = np.where(inside, 1, -1)
+        oracle[poles.from_box[used]] = -1
+        row["label_agreement"] = float(np.mean(labels.labels[used] == oracle))
+    return row
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--sizes", default="1e4,1e5", help="sample counts")
+    ap.add_argument("--mesh", default="libigl/bunny.off",
+                    help="real mesh under ../shared/data/meshes ('' to skip)")
+    ap.add_argument("--threads", type=int, default=None, help="None = one per core")
+    ap.add_argument("--repeat", type=int, default=1)
+    ap.add_argument("--json", help="write all figures here")
+    args = ap.parse_args(argv)
+
+    import shapequery as sq
+
+    sizes = [int(float(s)) for s in args.sizes.split(",") if s]
+    mesh = None
+    if args.mesh:
+        path = DATA / args.mesh
+        if path.exists():
+            mesh = sq.load(path)
+        else:
+            print(f"{args.mesh}: skipped (not found under {DATA})")
+    rows = []
+    for n in sizes:
+        datasets = [("torus", torus_samples(n), None)]
+        if mesh is not None:
+            v = np.asarray(mesh.vertices)
+            datasets.append((Path(args.mesh).stem, mesh_samples(v, np.asarray(mesh.triangles), n),
+                             mesh))
+        for name, samples, m in datasets:
+            row = run(sq, name, samples, m, args.threads, args.repeat)
+            rows.append(row)
+            floor = row["regular_triangulation"]
+            print(f"\n{name}, n = {n}: {row['n_poles']} poles (load {row['load']})")
+            for stage in ("poles", "regular_triangulation", "power_diagram", "label_poles",
+                          "power_crust"):
+                print(f"  {stage:22s} {row[stage]:9.3f} s   {row[stage] / floor:6.2f}x floor")
+            extra = (f"  crust: {row['crust_faces']} faces, closed {row['closed']}, genus "
+                     f"{row['genus']}; unlabeled {row['n_unlabeled']}; power shape chi "
+                     f"{row['power_shape_chi']}")
+            if "label_agreement" in row:
+                extra += f"; labels = point-in-mesh on {row['label_agreement']:.4f}"
+            print(extra)
+    print("\nratio power_crust / regular_triangulation (the floor):")
+    for row in rows:
+        print(f"  {row['dataset']:10s} n={row['n']:>8d}  labels {row['label_poles'] / row['regular_triangulation']:5.2f}x"
+              f"  crust+shape {row['power_crust'] / row['regular_triangulation']:5.2f}x")
+    if args.json:
+        meta = {"machine": platform.platform(), "python": sys.version.split()[0],
+                "cpus": os.cpu_count()}
+        Path(args.json).write_text(json.dumps({"meta": meta, "rows": rows}, indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
