@@ -15,6 +15,8 @@ import numpy as np
 import pytest
 import shapequery as sq
 from conftest import DATA_DIR
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 # --------------------------------------------------------------------------------------
 # samples
@@ -272,3 +274,40 @@ def test_bad_input():
         sq.power_crust(np.full((10, 3), np.nan))
     with pytest.raises(sq.InvalidInputError, match=r"points must have shape \(n, 3\)"):
         sq.label_poles(np.zeros((10, 2)))
+
+
+def test_same_answer_from_four_threads():
+    from concurrent.futures import ThreadPoolExecutor
+
+    s = torus_samples(2000, seed=13)
+    poles = sq.poles(s)
+    serial = sq.power_crust(s, poles=poles)
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        results = list(pool.map(lambda _: sq.power_crust(s, poles=poles), range(4)))
+    for r in results:
+        np.testing.assert_array_equal(r.labels, serial.labels)
+        np.testing.assert_array_equal(r.mesh.indices, serial.mesh.indices)
+        np.testing.assert_array_equal(r.mesh.vertices, serial.mesh.vertices)
+        np.testing.assert_array_equal(r.power_shape.tetrahedra, serial.power_shape.tetrahedra)
+
+
+@settings(max_examples=8)
+@given(seed=st.integers(0, 2**32 - 1), exponent=st.integers(-20, 20))
+def test_labels_invariant_under_sample_order_and_power_of_two_scaling(seed, exponent):
+    # Scaling by 2**k is exact in floating point, so the triangulation's combinatorics
+    # are equivariant; the propagation's outcome does not depend on the sample order.
+    s = torus_samples(600, seed=14)
+    poles = sq.poles(s)
+    base = sq.label_poles(s, poles)
+    perm = np.random.default_rng(seed).permutation(len(s))
+    scale = 2.0**exponent
+
+    class Moved:
+        centers = poles.centers * scale
+        radii = poles.radii * scale
+        sample_poles = poles.sample_poles[perm]
+        from_box = poles.from_box
+
+    moved = sq.label_poles(s[perm] * scale, Moved())  # type: ignore[arg-type]
+    np.testing.assert_array_equal(moved.labels, base.labels)
+    np.testing.assert_allclose(moved.confidence, base.confidence, rtol=1e-12, atol=0)
