@@ -45,6 +45,7 @@ from .diagrams import (
 from .hull import ConvexHull, convex_hull, in_convex_hull
 from .io import load
 from .mass import Centroid, MassProperties, centroid, contains, mass_properties, winding_number
+from .medial import PolarBalls, Poles, inner_balls, polar_balls, poles, voronoi_balls
 from .normals import face_areas, face_normals, vertex_normals
 from .topology import Topology, topology
 
@@ -67,7 +68,9 @@ __all__ = [
     "NotClosedError",
     "NotSupportedError",
     "OrientedBox",
+    "PolarBalls",
     "PoleLabels",
+    "Poles",
     "PowerCrust",
     "PowerDiagram",
     "ShapeQueryError",
@@ -87,12 +90,15 @@ __all__ = [
     "face_normals",
     "gaussian_curvature",
     "in_convex_hull",
+    "inner_balls",
     "label_poles",
     "load",
     "mass_properties",
     "minimal_enclosing_ball",
     "minimal_enclosing_circle",
     "oriented_bounding_box",
+    "polar_balls",
+    "poles",
     "power_crust",
     "power_diagram",
     "primitives",
@@ -101,5 +107,6 @@ __all__ = [
     "vertex_areas",
     "vertex_normals",
     "voronoi",
+    "voronoi_balls",
     "winding_number",
 ]
