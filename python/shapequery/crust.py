@@ -168,8 +168,8 @@ def label_poles(
     >>> s *= 1 + 1e-3 * np.random.default_rng(1).random((500, 1))
     >>> poles = sq.poles(s)
     >>> lab = sq.label_poles(s, poles)
-    >>> inner = lab.labels == 1
-    >>> bool(np.all(np.linalg.norm(poles.centers[inner], axis=1) < 0.5)), lab.n_unlabeled
+    >>> r = np.linalg.norm(poles.centers, axis=1)   # inner poles: inside the sphere
+    >>> bool(np.all((r < 1) == (lab.labels == 1))), lab.n_unlabeled
     (True, 0)
     """
     p = points_array(points, "points")
