@@ -141,3 +141,40 @@ TEST_CASE("power_crust: bad input") {
   p.samples[0] = std::nan("");
   CHECK_THROWS_WITH(power_crust(p.points(), p.view()), Catch::Contains("samples[0]"));
 }
+
+TEST_CASE("power_crust: on shapequery::poles of a noisy sphere sample") {
+  std::mt19937_64 g(6);
+  std::normal_distribution<double> z;
+  std::uniform_real_distribution<double> u(0, 1e-3);
+  const index_t n = 1500;
+  std::vector<double> s;
+  for (index_t i = 0; i < n; ++i) {
+    double x = z(g), y = z(g), w = z(g);
+    const double r = std::sqrt(x * x + y * y + w * w) / (1 + u(g));
+    s.insert(s.end(), {x / r, y / r, w / r});
+  }
+  const PointsView samples = points_view(s.data(), n);
+  const Poles p = poles(samples);
+  const PowerCrust pc = power_crust(samples, view(p));
+  CHECK(pc.n_unlabeled == 0);
+  CHECK(pc.n_open_faces == 0);
+  // Labels: inner exactly for the poles inside the unit sphere.
+  for (index_t i = 0; i < p.n_poles(); ++i) {
+    const double* c = p.centers.data() + 3 * i;
+    const double r = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    CHECK(pc.labels[i] == (r < 1 ? 1 : -1));
+  }
+  // Closed: every undirected crust edge in exactly two faces, once each way.
+  std::map<std::pair<index_t, index_t>, int> edges;
+  const auto n_faces = static_cast<index_t>(pc.face_offsets.size()) - 1;
+  for (index_t f = 0; f < n_faces; ++f) {
+    const index_t b = pc.face_offsets[f], e = pc.face_offsets[f + 1];
+    for (index_t k = b; k < e; ++k)
+      ++edges[{pc.face_indices[k], pc.face_indices[k + 1 < e ? k + 1 : b]}];
+  }
+  for (const auto& [edge, uses] : edges) {
+    CHECK(uses == 1);
+    CHECK(edges.count({edge.second, edge.first}) == 1);
+  }
+  CHECK(pc.power_shape.euler_characteristic() == 1);
+}

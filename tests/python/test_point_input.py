@@ -32,6 +32,8 @@ ENTRY_POINTS = {
         lambda x: sq.regular_triangulation(x, np.full(len(x), 0.01)), "points", 3),
     "power_diagram": (lambda x: sq.power_diagram(x, np.full(len(x), 0.01)), "points", 3),
     "poles": (sq.poles, "points", 3),
+    "label_poles": (sq.label_poles, "points", 3),
+    "power_crust": (sq.power_crust, "points", 3),
     "polar_balls[normals]": (
         lambda x: sq.polar_balls(x, normals=np.ones((len(x), 3))), "points", 3),
 }

@@ -311,3 +311,16 @@ def test_labels_invariant_under_sample_order_and_power_of_two_scaling(seed, expo
     moved = sq.label_poles(s[perm] * scale, Moved())  # type: ignore[arg-type]
     np.testing.assert_array_equal(moved.labels, base.labels)
     np.testing.assert_allclose(moved.confidence, base.confidence, rtol=1e-12, atol=0)
+
+
+def test_bad_samples_are_refused_by_the_pole_computation():
+    rng = np.random.default_rng(15)
+    with pytest.raises(sq.InvalidInputError, match="at least 5 points"):
+        sq.power_crust(rng.random((4, 3)))
+    flat = np.column_stack([rng.random((30, 2)), np.zeros(30)])
+    with pytest.raises(sq.DegenerateInputError):
+        sq.power_crust(flat)
+    dup = rng.random((30, 3))
+    dup[9] = dup[2]
+    with pytest.raises(sq.InvalidInputError, match="duplicate|2.*9"):
+        sq.label_poles(dup)
