@@ -178,3 +178,19 @@ TEST_CASE("power_crust: on shapequery::poles of a noisy sphere sample") {
   }
   CHECK(pc.power_shape.euler_characteristic() == 1);
 }
+
+TEST_CASE("power_crust: a hidden pole takes the label opposite its sample's other pole") {
+  SpherePoles p = sphere_poles(100, 7);
+  // A 101st sample at s_0 whose inner pole, the ball (0.5 s_0, 0.45), lies in the
+  // unit ball: it has no power cell.
+  const double s0[3] = {p.samples[0], p.samples[1], p.samples[2]};
+  p.samples.insert(p.samples.end(), s0, s0 + 3);
+  p.centers.insert(p.centers.end(), {0.5 * s0[0], 0.5 * s0[1], 0.5 * s0[2]});
+  p.radii.push_back(0.45);
+  p.sample_poles.insert(p.sample_poles.end(), {101, 1});
+  const PowerCrust pc = power_crust(p.points(), p.view());
+  CHECK(pc.labels[101] == 1);
+  CHECK(pc.n_unlabeled == 0);
+  CHECK(pc.face_offsets.size() == 101);  // the hidden pole adds no face
+  for (index_t v : pc.power_shape.vertices) CHECK(v != 101);
+}
