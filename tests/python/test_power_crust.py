@@ -324,3 +324,16 @@ def test_bad_samples_are_refused_by_the_pole_computation():
     dup[9] = dup[2]
     with pytest.raises(sq.InvalidInputError, match="duplicate|2.*9"):
         sq.label_poles(dup)
+
+
+def test_labels_from_normals_give_the_same_crust_topology():
+    s = sphere_samples(1500, seed=16)
+    normals = s / np.linalg.norm(s, axis=1, keepdims=True)
+    poles = sq.poles(s)
+    by_normals = sq.power_crust(s, poles=poles, normals=normals)
+    by_propagation = sq.power_crust(s, poles=poles)
+    np.testing.assert_array_equal(by_normals.labels, by_propagation.labels)
+    t = sq.topology(by_normals.mesh)
+    assert t.is_closed and t.genus == 0
+    assert np.array_equal(by_normals.confidence, sq.polar_balls(s, normals=normals,
+                                                               poles=poles).confidence)
