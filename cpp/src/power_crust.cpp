@@ -105,10 +105,10 @@ bool cramer(const double* centers, const double* weights, const index_t* cell, d
 void power_vertex(const double* centers, const double* weights, const index_t* cell,
                   double* out) {
 #ifdef __SIZEOF_FLOAT128__
-  if (!cramer<double>(centers, weights, cell, out, 1e-3))
+  if (!cramer<double>(centers, weights, cell, out, 1e-5))
     cramer<__float128>(centers, weights, cell, out, 0.0);
 #else
-  if (!cramer<long double>(centers, weights, cell, out, 1e-3))
+  if (!cramer<long double>(centers, weights, cell, out, 1e-5))
     cramer<long double>(centers, weights, cell, out, 0.0);
 #endif
 }
