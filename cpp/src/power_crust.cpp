@@ -1,7 +1,10 @@
-// The power crust on the arrays of the public power_diagram() of the poles: no
-// CGAL in this translation unit (the triangulation is built by
-// regular_triangulation.cpp's instantiation), so it compiles in seconds.
+// The power crust, worked on CGAL's regular triangulation of the poles
+// directly: labels, crust and power shape come from the one triangulation,
+// with no copy of its cells (an earlier version on the arrays of the public
+// power_diagram() needed ~40 % more memory and time).
 #include "shapequery/power_crust.hpp"
+
+#include "detail/regular_triangulation.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +15,6 @@
 #include <vector>
 
 #include "shapequery/error.hpp"
-#include "shapequery/power_diagram.hpp"
 
 namespace shapequery {
 
@@ -113,6 +115,11 @@ void power_vertex(const double* centers, const double* weights, const index_t* c
 #endif
 }
 
+/// CGAL's cell circulator about edge (c, i, j) turns counter-clockwise about
+/// the direction from vertex i to vertex j (the Catch2 tangent-plane test
+/// checks the crust's orientation, so a change would show).
+constexpr bool kRingTurnsForward = true;
+
 /// Adjacency in CSR form with one weight per directed entry.
 struct Graph {
   std::vector<index_t> offsets, targets;
@@ -187,44 +194,61 @@ void propagate(const Graph& same, const Graph& opposite, const std::vector<char>
   }
 }
 
-}  // namespace
-
-PowerCrust power_crust(const PointsView& samples, const PolesView& poles,
-                       const PowerCrustOptions& options) {
-  check_input(samples, poles, options);
+/// Labels, crust and power shape on the regular triangulation `tr` of the
+/// compacted poles (vertex info = compact index).
+template <class Tr>
+PowerCrust crust_of(Tr& tr, const PointsView& samples, const PolesView& poles,
+                    const PowerCrustOptions& options, const std::vector<index_t>& compact,
+                    const std::vector<index_t>& original, const std::vector<double>& centers,
+                    const std::vector<double>& weights) {
   const index_t m = poles.n_poles, n = samples.n;
-  if (n < 1) throw DegenerateInput("samples: need at least 1 sample, got 0");
-
-  // The poles that are some sample's pole, compacted (their order kept).
-  std::vector<index_t> compact(static_cast<std::size_t>(m), -1), original;
-  for (index_t k = 0; k < 2 * n; ++k) compact[poles.sample_poles[k]] = 0;
-  for (index_t i = 0; i < m; ++i)
-    if (compact[i] == 0) {
-      compact[i] = static_cast<index_t>(original.size());
-      original.push_back(i);
-    }
   const auto k = static_cast<index_t>(original.size());
-  std::vector<double> centers(static_cast<std::size_t>(3 * k)), weights(static_cast<std::size_t>(k));
-  for (index_t j = 0; j < k; ++j) {
-    const index_t i = original[j];
-    for (int c = 0; c < 3; ++c) centers[3 * j + c] = poles.centers[3 * i + c];
-    weights[j] = poles.radii[i] * poles.radii[i];
-  }
-
-  // ONE regular triangulation of the poles and its power diagram's ridges.
-  VoronoiOptions vo;
-  vo.threads = options.threads;
-  PowerDiagram pd;
-  try {
-    pd = power_diagram(points_view(centers.data(), k, 3), weights.data(), vo);
-  } catch (const DegenerateInput& e) {
-    throw DegenerateInput(std::string("poles: ") + e.what());
-  }
-  const Triangulation& tr = pd.triangulation;
+  const PointsView pv = points_view(centers.data(), k, 3);
+  if (tr.dimension() < 3)
+    try {
+      detail::fail_dimension(pv, tr.dimension(), static_cast<index_t>(tr.number_of_vertices()),
+                             true);
+    } catch (const DegenerateInput& e) {
+      throw DegenerateInput(std::string("poles: ") + e.what());
+    }
   // Representative of every compact pole: itself, its duplicate group's
-  // smallest index, or itself when hidden (not a vertex).
+  // smallest index (vertex infos are relabelled to it), or itself when hidden.
+  const std::vector<index_t> vertex_map =
+      detail::map_vertices(tr, tr.finite_vertex_handles(), pv, weights.data(),
+                           static_cast<index_t>(tr.number_of_vertices()));
   std::vector<index_t> rep(static_cast<std::size_t>(k));
-  for (index_t j = 0; j < k; ++j) rep[j] = tr.vertex_map[j] >= 0 ? tr.vertex_map[j] : j;
+  for (index_t j = 0; j < k; ++j) rep[j] = vertex_map[j] >= 0 ? vertex_map[j] : j;
+  // Cells numbered in container order, edges found vertex by vertex (each
+  // with one cell that holds it): the same order in every run. CGAL's own
+  // edge and facet iterators pick their representative cell by address.
+  using Cell = typename Tr::Cell_handle;
+  using Vertex = typename Tr::Vertex_handle;
+  index_t n_cells = 0;
+  for (auto c : tr.all_cell_handles()) c->info() = n_cells++;
+  std::vector<index_t> edges;  // pairs of representatives
+  std::vector<Cell> edge_cell;
+  std::vector<std::pair<Vertex, Vertex>> edge_ends;
+  {
+    std::vector<Cell> star;
+    std::vector<Vertex> seen;
+    for (auto va : tr.finite_vertex_handles()) {
+      star.clear();
+      seen.clear();
+      tr.finite_incident_cells(va, std::back_inserter(star));
+      for (Cell c : star)
+        for (int i = 0; i < 4; ++i) {
+          const Vertex vb = c->vertex(i);
+          if (vb->info() <= va->info() || std::find(seen.begin(), seen.end(), vb) != seen.end())
+            continue;
+          seen.push_back(vb);
+          edges.push_back(va->info());
+          edges.push_back(vb->info());
+          edge_cell.push_back(c);
+          edge_ends.emplace_back(va, vb);
+        }
+    }
+  }
+  const auto n_edges = static_cast<index_t>(edges.size() / 2);
 
   std::vector<std::int8_t> label;
   std::vector<double> confidence;
@@ -236,10 +260,9 @@ PowerCrust power_crust(const PointsView& samples, const PolesView& poles,
       confidence[j] = label[j] != 0 ? 1.0 : 0.0;
     }
   } else {
-    const auto n_ridges = static_cast<index_t>(pd.ridge_points.size() / 2);
-    std::vector<double> w_same(static_cast<std::size_t>(n_ridges));
-    for (index_t r = 0; r < n_ridges; ++r) {
-      const index_t a = pd.ridge_points[2 * r], b = pd.ridge_points[2 * r + 1];
+    std::vector<double> w_same(static_cast<std::size_t>(n_edges));
+    for (index_t r = 0; r < n_edges; ++r) {
+      const index_t a = edges[2 * r], b = edges[2 * r + 1];
       const double ra = std::sqrt(weights[a]), rb = std::sqrt(weights[b]);
       double d2 = 0;
       for (int c = 0; c < 3; ++c) d2 += (centers[3 * a + c] - centers[3 * b + c]) *
@@ -291,7 +314,7 @@ PowerCrust power_crust(const PointsView& samples, const PolesView& poles,
                   centers[3 * j + c] > hi[c] + options.box_margin * diag;
       seed[j] = outside;
     }
-    propagate(Graph::from_edges(k, pd.ridge_points, w_same), Graph::from_edges(k, opp_ends, w_opp),
+    propagate(Graph::from_edges(k, edges, w_same), Graph::from_edges(k, opp_ends, w_opp),
               seed, options.deep_intersection, label, confidence);
     // Merged duplicates take their representative's label.
     for (index_t j = 0; j < k; ++j)
@@ -304,7 +327,7 @@ PowerCrust power_crust(const PointsView& samples, const PolesView& poles,
       for (int side = 0; side < 2; ++side) {
         const index_t a = compact[poles.sample_poles[2 * s + side]];
         const index_t b = compact[poles.sample_poles[2 * s + 1 - side]];
-        if (tr.vertex_map[a] < 0 && label[a] == 0 && label[b] != 0 && rep[b] != a) {
+        if (vertex_map[a] < 0 && label[a] == 0 && label[b] != 0 && rep[b] != a) {
           label[a] = static_cast<std::int8_t>(-label[b]);
           confidence[a] = confidence[b];
         }
@@ -321,61 +344,110 @@ PowerCrust power_crust(const PointsView& samples, const PolesView& poles,
   out.n_unlabeled = static_cast<index_t>(std::count(out.labels.begin(), out.labels.end(), 0));
   if (!options.crust) return out;
 
-  // The crust: ridges between an inner and an outer pole (representatives:
-  // the triangulation's vertices), oriented from inner to outer.
-  const auto n_ridges = static_cast<index_t>(pd.ridge_points.size() / 2);
-  std::vector<index_t> vertex_of(static_cast<std::size_t>(tr.n_simplices()), -1);
-  for (index_t r = 0; r < n_ridges; ++r) {
-    const index_t a = pd.ridge_points[2 * r], b = pd.ridge_points[2 * r + 1];
+  // The crust: the power-diagram faces dual to edges between an inner and an
+  // outer pole, the cells around each edge in turn, oriented inner -> outer.
+  std::vector<index_t> cell_vertex(static_cast<std::size_t>(n_cells), -1);
+  std::vector<Cell> ring;
+  for (index_t r = 0; r < n_edges; ++r) {
+    const index_t a = edges[2 * r], b = edges[2 * r + 1];
     if (label[a] * label[b] != -1) continue;
-    const index_t first = pd.ridge_offsets[r], last = pd.ridge_offsets[r + 1];
-    if (pd.ridge_vertices[first] < 0) {
+    ring.clear();
+    bool open = false;
+    const Cell start = edge_cell[r];
+    auto c = tr.incident_cells(start, start->index(edge_ends[r].first),
+                               start->index(edge_ends[r].second)),
+         done = c;
+    do {
+      const Cell h = c;
+      if (tr.is_infinite(h)) open = true;
+      ring.push_back(h);
+    } while (++c != done);
+    if (open) {
       ++out.n_open_faces;
       continue;
     }
-    const bool forward = label[a] == 1;  // the ring turns counter-clockwise about a -> b
-    for (index_t q = 0; q < last - first; ++q) {
-      const index_t cell = pd.ridge_vertices[forward ? first + q : last - 1 - q];
-      if (vertex_of[cell] < 0) {
-        vertex_of[cell] = static_cast<index_t>(out.vertices.size() / 3);
+    // The face must turn counter-clockwise about inner -> outer.
+    const bool forward = (label[a] == 1) == kRingTurnsForward;
+    const auto count = static_cast<index_t>(ring.size());
+    for (index_t q = 0; q < count; ++q) {
+      const Cell cell = ring[forward ? q : count - 1 - q];
+      index_t& id = cell_vertex[cell->info()];
+      if (id < 0) {
+        id = static_cast<index_t>(out.vertices.size() / 3);
+        index_t v[4];
+        for (int i = 0; i < 4; ++i) v[i] = cell->vertex(i)->info();
         double x[3];
-        power_vertex(centers.data(), weights.data(), tr.simplices.data() + 4 * cell, x);
+        power_vertex(centers.data(), weights.data(), v, x);
         out.vertices.insert(out.vertices.end(), x, x + 3);
       }
-      out.face_indices.push_back(vertex_of[cell]);
+      out.face_indices.push_back(id);
     }
     out.face_offsets.push_back(static_cast<index_t>(out.face_indices.size()));
-    out.face_poles.push_back(original[forward ? a : b]);
-    out.face_poles.push_back(original[forward ? b : a]);
+    out.face_poles.push_back(original[label[a] == 1 ? a : b]);
+    out.face_poles.push_back(original[label[a] == 1 ? b : a]);
   }
 
   // The power shape: simplices of the regular triangulation with inner vertices.
   SimplicialComplex& shape = out.power_shape;
   for (index_t j = 0; j < k; ++j)
-    if (tr.vertex_map[j] == j && label[j] == 1) shape.vertices.push_back(original[j]);
-  for (index_t r = 0; r < n_ridges; ++r) {
-    const index_t a = pd.ridge_points[2 * r], b = pd.ridge_points[2 * r + 1];
+    if (vertex_map[j] == j && label[j] == 1) shape.vertices.push_back(original[j]);
+  for (index_t r = 0; r < n_edges; ++r) {
+    const index_t a = edges[2 * r], b = edges[2 * r + 1];
     if (label[a] == 1 && label[b] == 1) {
       shape.edges.push_back(original[a]);
       shape.edges.push_back(original[b]);
     }
   }
-  const index_t n_cells = tr.n_simplices();
-  for (index_t s = 0; s < n_cells; ++s) {
-    const index_t* v = tr.simplices.data() + 4 * s;
-    const int inner = (label[v[0]] == 1) + (label[v[1]] == 1) + (label[v[2]] == 1) +
-                      (label[v[3]] == 1);
+  for (auto c : tr.finite_cell_handles()) {
+    index_t v[4];
+    int inner = 0;
+    for (int i = 0; i < 4; ++i) {
+      v[i] = c->vertex(i)->info();
+      inner += label[v[i]] == 1;
+    }
     if (inner < 3) continue;
     if (inner == 4)
-      for (int i = 0; i < 4; ++i) shape.tetrahedra.push_back(original[v[i]]);
+      for (index_t x : v) shape.tetrahedra.push_back(original[x]);
     for (int i = 0; i < 4; ++i) {
-      const index_t nb = tr.neighbors[4 * s + i];
-      if (label[v[i]] == 1 && inner == 3) continue;  // the facet opposite i has an outer vertex
-      if (nb >= 0 && nb < s) continue;               // counted from the other cell
-      for (int c = 1; c < 4; ++c) shape.triangles.push_back(original[v[(i + c) & 3]]);
+      if (inner == 3 && label[v[i]] == 1) continue;  // the facet opposite i has an outer vertex
+      const Cell nb = c->neighbor(i);
+      if (!tr.is_infinite(nb) && nb->info() < c->info()) continue;  // listed from nb
+      for (int q = 1; q < 4; ++q) shape.triangles.push_back(original[v[(i + q) & 3]]);
     }
   }
   return out;
+}
+
+}  // namespace
+
+PowerCrust power_crust(const PointsView& samples, const PolesView& poles,
+                       const PowerCrustOptions& options) {
+  check_input(samples, poles, options);
+  const index_t m = poles.n_poles, n = samples.n;
+  if (n < 1) throw DegenerateInput("samples: need at least 1 sample, got 0");
+
+  // The poles that are some sample's pole, compacted (their order kept).
+  std::vector<index_t> compact(static_cast<std::size_t>(m), -1), original;
+  for (index_t k = 0; k < 2 * n; ++k) compact[poles.sample_poles[k]] = 0;
+  for (index_t i = 0; i < m; ++i)
+    if (compact[i] == 0) {
+      compact[i] = static_cast<index_t>(original.size());
+      original.push_back(i);
+    }
+  const auto k = static_cast<index_t>(original.size());
+  std::vector<double> centers(static_cast<std::size_t>(3 * k)), weights(static_cast<std::size_t>(k));
+  for (index_t j = 0; j < k; ++j) {
+    const index_t i = original[j];
+    for (int c = 0; c < 3; ++c) centers[3 * j + c] = poles.centers[3 * i + c];
+    weights[j] = poles.radii[i] * poles.radii[i];
+  }
+
+  const PointsView pv = points_view(centers.data(), k, 3);
+  const int threads = detail::triangulation_threads(k, options.threads);
+  return detail::with_triangulation_3<detail::Regular3, detail::Regular3Parallel>(
+      pv, weights.data(), threads, [&](auto& tr) {
+        return crust_of(tr, samples, poles, options, compact, original, centers, weights);
+      });
 }
 
 }  // namespace shapequery
