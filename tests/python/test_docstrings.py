@@ -23,6 +23,7 @@ MODULES = [
     "shapequery.pipeline",
     "shapequery.medial",
     "shapequery.union",
+    "shapequery.crust",
 ]
 
 
