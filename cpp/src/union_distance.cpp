@@ -7,6 +7,7 @@
 #include <random>
 #include <string>
 
+#include "detail/ball_neighbours.hpp"
 #include "detail/ball_tree.hpp"
 #include "detail/convex_clip.hpp"
 #include "detail/parallel.hpp"
@@ -33,92 +34,142 @@ V3 perpendicular(const V3& u) {
   return detail::scale(p, 1 / norm(p));
 }
 
-/// The union's balls, a tree over them and the tolerance below which a point
-/// counts as on a sphere rather than strictly inside its ball.
+/// The union's balls, a tree over them, their power-cell neighbours and the
+/// tolerance on power differences. The union's boundary is the union over the
+/// balls of sphere i inside power cell i (a point of sphere i is on the
+/// boundary iff it is strictly inside no other ball iff its power to every
+/// other ball is >= 0 = its power to ball i), so a candidate boundary point
+/// is tested against the neighbours of its ball only.
 struct Union {
+  /// The point of the circle of spheres i, j nearest to a query.
+  struct Circle {
+    double distance;
+    index_t i, j;
+    V3 point;
+  };
+
   const PointsView& centers;
   const double* radii;
   detail::BallTree tree;
+  detail::BallNeighbours nb;
   double tol;
 
-  Union(const PointsView& c, const double* r) : centers(c), radii(r), tree(c, r) {
+  Union(const PointsView& c, const double* r)
+      : centers(c), radii(r), tree(c, r), nb(detail::ball_neighbours(c, r, 0)) {
     double scale = 0;
     for (index_t i = 0; i < c.n; ++i) {
       scale = std::max(scale, r[i]);
       for (int d = 0; d < 3; ++d) scale = std::max(scale, std::abs(c.row(i)[d]));
     }
-    tol = 1e-10 * scale;
+    tol = 1e-10 * scale * scale;
   }
 
-  /// True when p is strictly inside no ball other than a, b, c.
-  bool on_boundary(const V3& p, index_t a, index_t b = -1, index_t c = -1) const {
-    return tree.visit_range(p.data(), -std::numeric_limits<double>::infinity(), -tol,
-                            [&](index_t l, double) { return l == a || l == b || l == c; });
+  double power(index_t j, const V3& p) const {
+    const V3 d = detail::sub(p, row(centers, j));
+    return detail::dot(d, d) - radii[j] * radii[j];
+  }
+
+  /// True when p (a point of sphere i, and of spheres a and b if given) is in
+  /// power cell i: on the union's boundary.
+  bool on_boundary(const V3& p, index_t i, index_t a = -1, index_t b = -1) const {
+    if (!nb.keep[i]) return false;
+    const double own = power(i, p);
+    for (index_t k = nb.offsets[i]; k < nb.offsets[i + 1]; ++k) {
+      const index_t j = nb.list[k];
+      if (j != a && j != b && power(j, p) < own - tol) return false;
+    }
+    return true;
+  }
+
+  /// The circle where spheres i and j meet (centre m, unit axis u, radius
+  /// rho); false when they do not cross.
+  bool circle(index_t i, index_t j, V3& m, V3& u, double& rho) const {
+    const V3 ci = row(centers, i);
+    const V3 d = detail::sub(row(centers, j), ci);
+    const double dist = norm(d);
+    const double ri = radii[i], rj = radii[j];
+    if (!(dist > std::abs(ri - rj) && dist < ri + rj)) return false;
+    u = detail::scale(d, 1 / dist);
+    const double along = (dist * dist + ri * ri - rj * rj) / (2 * dist);
+    rho = std::sqrt(std::max(0.0, ri * ri - along * along));
+    m = detail::add(ci, detail::scale(u, along));
+    return true;
   }
 
   /// Exact distance from x (inside the union, deepest ball depth `depth` > 0)
-  /// to the union's boundary; `near` and `circles` are scratch.
+  /// to the union's boundary: the nearest point of sphere i in its power cell,
+  /// over the balls i whose spheres pass within reach; on a patch that misses
+  /// the sphere's nearest point, the nearest point is on a circle with a
+  /// neighbour, or, off that circle's arcs, a point where a third sphere
+  /// crosses it. `near` and `circles` are scratch.
   double inside_distance(const V3& x, double depth, std::vector<std::pair<index_t, double>>& near,
-                         std::vector<std::array<double, 3>>& circles) const {
+                         std::vector<Circle>& circles) const {
     double reach = 2 * depth;
     for (;;) {
       near.clear();
       tree.visit_range(x.data(), -reach, reach, [&](index_t i, double g) {
-        near.emplace_back(i, std::abs(g));
+        if (nb.keep[i]) near.emplace_back(i, std::abs(g));
         return true;
       });
       std::sort(near.begin(), near.end(),
                 [](const auto& p, const auto& q) { return p.second < q.second; });
-      double best = std::numeric_limits<double>::infinity();
-      // Spheres: the point of sphere i nearest to x.
+      // Candidates beyond reach are not trusted (a nearer point may be on a
+      // sphere not in `near`): start the bound there.
+      double best = std::nextafter(reach, std::numeric_limits<double>::infinity());
+      bool found = false;
+      circles.clear();
       for (const auto& [i, g] : near) {
         if (g >= best) break;
         const V3 c = row(centers, i);
         const V3 v = detail::sub(x, c);
         const double len = norm(v);
         const V3 u = len > 0 ? detail::scale(v, 1 / len) : V3{1, 0, 0};
-        if (on_boundary(detail::add(c, detail::scale(u, radii[i])), i)) best = g;
-      }
-      // Circles where two spheres meet: the point nearest to x; then, nearest
-      // circles first, the points where a third sphere crosses one (no nearer
-      // than its circle's nearest point).
-      const std::size_t k = near.size();
-      circles.clear();
-      for (std::size_t a = 0; a < k && near[a].second < best; ++a)
-        for (std::size_t b = a + 1; b < k && near[b].second < best; ++b) {
-          const index_t i = near[a].first, j = near[b].first;
-          const V3 ci = row(centers, i), cj = row(centers, j);
-          const V3 d = detail::sub(cj, ci);
-          const double dist = norm(d);
-          const double ri = radii[i], rj = radii[j];
-          if (!(dist > std::abs(ri - rj) && dist < ri + rj)) continue;
-          const V3 u = detail::scale(d, 1 / dist);
-          const double along = (dist * dist + ri * ri - rj * rj) / (2 * dist);
-          const double rho = std::sqrt(std::max(0.0, ri * ri - along * along));
-          const V3 m = detail::add(ci, detail::scale(u, along));
-          V3 w = detail::sub(x, m);
-          w = detail::sub(w, detail::scale(u, detail::dot(w, u)));
-          const double wl = norm(w);
-          const V3 dir = wl > 0 ? detail::scale(w, 1 / wl) : perpendicular(u);
-          const V3 p = detail::add(m, detail::scale(dir, rho));
-          const double pd = norm(detail::sub(p, x));
-          if (pd >= best) continue;
-          if (on_boundary(p, i, j)) best = pd;
-          else circles.push_back({pd, static_cast<double>(a), static_cast<double>(b)});
+        if (on_boundary(detail::add(c, detail::scale(u, radii[i])), i)) {
+          best = g;
+          found = true;
+          break;
         }
-      std::sort(circles.begin(), circles.end());
-      for (const auto& circle : circles) {
-        if (circle[0] >= best) break;
-        const auto a = static_cast<std::size_t>(circle[1]), b = static_cast<std::size_t>(circle[2]);
-        const index_t i = near[a].first, j = near[b].first;
+        // The patch misses the nearest point: its circles with the neighbours.
+        for (index_t k = nb.offsets[i]; k < nb.offsets[i + 1]; ++k) {
+          const index_t j = nb.list[k];
+          V3 m, axis;
+          double rho;
+          if (!circle(i, j, m, axis, rho)) continue;
+          V3 w = detail::sub(x, m);
+          w = detail::sub(w, detail::scale(axis, detail::dot(w, axis)));
+          const double wl = norm(w);
+          const V3 dir = wl > 0 ? detail::scale(w, 1 / wl) : perpendicular(axis);
+          const V3 p = detail::add(m, detail::scale(dir, rho));
+          circles.push_back({norm(detail::sub(p, x)), i, j, p});
+        }
+      }
+      // Nearest circles first: the first whose nearest point is on the
+      // boundary ends the search, after the triple points of the nearer ones.
+      std::sort(circles.begin(), circles.end(),
+                [](const Circle& p, const Circle& q) { return p.distance < q.distance; });
+      for (const auto& c : circles) {
+        if (c.distance >= best) break;
+        const index_t i = c.i, j = c.j;
+        if (on_boundary(c.point, i, j)) {
+          best = c.distance;
+          found = true;
+          break;
+        }
         const V3 ci = row(centers, i);
         const V3 d = detail::sub(row(centers, j), ci);
         const double ri = radii[i], rj = radii[j];
-        for (std::size_t e = 0; e < k && near[e].second < best; ++e) {
-          if (e == a || e == b) continue;
-          const index_t l = near[e].first;
+        // The arcs of the circle end where it crosses the power plane of a
+        // ball that neighbours both i and j: the other two spheres' point.
+        index_t kj = nb.offsets[j];
+        for (index_t k = nb.offsets[i]; k < nb.offsets[i + 1]; ++k) {
+          const index_t l = nb.list[k];
+          while (kj < nb.offsets[j + 1] && nb.list[kj] < l) ++kj;
+          if (kj == nb.offsets[j + 1]) break;
+          if (nb.list[kj] != l) continue;
           const V3 db = detail::sub(row(centers, l), ci);
           const double rl = radii[l];
+          // The point is on sphere l: no nearer than it.
+          if (std::abs(norm(detail::sub(x, row(centers, l))) - rl) >= best) continue;
           const V3 nrm = detail::cross(d, db);
           const double nn = detail::dot(nrm, nrm);
           if (!(nn > 0)) continue;
@@ -136,12 +187,16 @@ struct Union {
           for (double sign : {-1.0, 1.0}) {
             const V3 q = detail::add(ci, detail::add(y0, detail::scale(nrm, sign * t)));
             const double qd = norm(detail::sub(q, x));
-            if (qd < best && on_boundary(q, i, j, l)) best = qd;
+            if (qd < best && on_boundary(q, i, j, l)) {
+              best = qd;
+              found = true;
+            }
           }
         }
       }
-      if (best <= reach) return best;
-      if (k == static_cast<std::size_t>(centers.n)) return std::isfinite(best) ? best : depth;
+      if (found) return best;
+      if (near.size() == static_cast<std::size_t>(centers.n) || !std::isfinite(reach))
+        return depth;  // unreachable in exact arithmetic: the deepest ball's depth
       reach *= 2;
     }
   }
@@ -162,7 +217,7 @@ std::vector<double> union_distance(const PointsView& centers, const double* radi
   detail::parallel_for(points.n, detail::worker_count(points.n, 1024),
                        [&](int, index_t begin, index_t end) {
                          std::vector<std::pair<index_t, double>> near;
-                         std::vector<std::array<double, 3>> circles;
+                         std::vector<Union::Circle> circles;
                          for (index_t q = begin; q < end; ++q) {
                            const V3 x = row(points, q);
                            const double g = u.tree.nearest(x.data()).second;

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 
+#include "detail/ball_neighbours.hpp"
 #include "detail/ball_tree.hpp"
 #include "detail/convex_clip.hpp"
 #include "detail/parallel.hpp"
@@ -98,73 +99,6 @@ double ball_polytope_volume(const detail::Poly& p, double r) {
   return std::max(total, 0.0);
 }
 
-/// Neighbours of every ball whose power plane may cut it, CSR.
-struct Neighbours {
-  std::vector<index_t> offsets, list;
-};
-
-/// From the regular triangulation (its edges), or from the ball tree (the
-/// balls that intersect) when the centres do not span 3-D. `keep[i]` is false
-/// for hidden balls and merged duplicates: they get no cell.
-Neighbours neighbours(const PointsView& centers, const double* radii,
-                      const std::vector<double>& weights, int threads,
-                      std::vector<char>& keep) {
-  const index_t n = centers.n;
-  Neighbours out;
-  out.offsets.assign(static_cast<std::size_t>(n + 1), 0);
-  keep.assign(static_cast<std::size_t>(n), 1);
-  Triangulation t;
-  bool triangulated = false;
-  if (n >= 4) {
-    try {
-      t = regular_triangulation(centers, weights.data(), DelaunayOptions{threads});
-      triangulated = true;
-    } catch (const DegenerateInput&) {
-    }
-  }
-  if (triangulated) {
-    for (index_t i = 0; i < n; ++i) keep[i] = t.vertex_map[i] == i;
-    // Every edge of every tetrahedron, both ways, then deduplicated per ball.
-    std::vector<index_t> count(static_cast<std::size_t>(n), 0);
-    const index_t nt = t.n_simplices();
-    for (index_t s = 0; s < nt; ++s)
-      for (int a = 0; a < 4; ++a) count[t.simplices[4 * s + a]] += 3;
-    for (index_t i = 0; i < n; ++i) out.offsets[i + 1] = out.offsets[i] + count[i];
-    out.list.resize(static_cast<std::size_t>(out.offsets[n]));
-    std::vector<index_t> fill(out.offsets.begin(), out.offsets.end() - 1);
-    for (index_t s = 0; s < nt; ++s)
-      for (int a = 0; a < 4; ++a)
-        for (int b = 0; b < 4; ++b)
-          if (a != b) out.list[fill[t.simplices[4 * s + a]]++] = t.simplices[4 * s + b];
-    // Deduplicate in place, compacting.
-    index_t w = 0;
-    for (index_t i = 0; i < n; ++i) {
-      auto first = out.list.begin() + out.offsets[i], last = out.list.begin() + out.offsets[i + 1];
-      std::sort(first, last);
-      const auto end = std::unique(first, last);
-      out.offsets[i] = w;
-      for (auto it = first; it != end; ++it) out.list[w++] = *it;
-    }
-    out.offsets[n] = w;
-    out.list.resize(static_cast<std::size_t>(w));
-    return out;
-  }
-  // Degenerate centres: the balls that meet ball i (only they can cut it).
-  const detail::BallTree tree(centers, radii);
-  std::vector<std::vector<index_t>> lists(static_cast<std::size_t>(n));
-  for (index_t i = 0; i < n; ++i) {
-    tree.visit_range(centers.row(i), -std::numeric_limits<double>::infinity(), radii[i],
-                     [&](index_t j, double) {
-                       if (j != i) lists[i].push_back(j);
-                       return true;
-                     });
-    std::sort(lists[i].begin(), lists[i].end());
-    out.offsets[i + 1] = out.offsets[i] + static_cast<index_t>(lists[i].size());
-  }
-  for (auto& l : lists) out.list.insert(out.list.end(), l.begin(), l.end());
-  return out;
-}
-
 /// vol(ball i ∩ power cell i): the cube around the ball cut by the power
 /// planes of the neighbours that cross the ball, in coordinates centred on it.
 double cell_volume(const PointsView& centers, const double* radii, index_t i,
@@ -203,17 +137,14 @@ double cell_volume(const PointsView& centers, const double* radii, index_t i,
 
 UnionVolume exact_volume(const PointsView& centers, const double* radii, int threads) {
   const index_t n = centers.n;
-  std::vector<double> weights(static_cast<std::size_t>(n));
-  for (index_t i = 0; i < n; ++i) weights[i] = radii[i] * radii[i];
-  std::vector<char> keep;
-  const Neighbours nb = neighbours(centers, radii, weights, threads, keep);
+  const detail::BallNeighbours nb = detail::ball_neighbours(centers, radii, threads);
   UnionVolume out;
   out.ball_volumes.assign(static_cast<std::size_t>(n), 0.0);
   detail::parallel_for(n, detail::worker_count(n, 4096), [&](int, index_t begin, index_t end) {
     detail::Clipper clipper;
     detail::Poly poly;
     for (index_t i = begin; i < end; ++i)
-      if (keep[i])
+      if (nb.keep[i])
         out.ball_volumes[i] = cell_volume(centers, radii, i, nb.list.data() + nb.offsets[i],
                                           nb.offsets[i + 1] - nb.offsets[i], clipper, poly);
   });
@@ -266,6 +197,70 @@ UnionVolume monte_carlo_volume(const PointsView& centers, const double* radii,
 }
 
 }  // namespace
+
+namespace detail {
+
+BallNeighbours ball_neighbours(const PointsView& centers, const double* radii, int threads) {
+  const index_t n = centers.n;
+  std::vector<double> weights(static_cast<std::size_t>(n));
+  for (index_t i = 0; i < n; ++i) weights[i] = radii[i] * radii[i];
+  BallNeighbours out;
+  std::vector<char>& keep = out.keep;
+  out.offsets.assign(static_cast<std::size_t>(n + 1), 0);
+  keep.assign(static_cast<std::size_t>(n), 1);
+  Triangulation t;
+  bool triangulated = false;
+  if (n >= 4) {
+    try {
+      t = regular_triangulation(centers, weights.data(), DelaunayOptions{threads});
+      triangulated = true;
+    } catch (const DegenerateInput&) {
+    }
+  }
+  if (triangulated) {
+    for (index_t i = 0; i < n; ++i) keep[i] = t.vertex_map[i] == i;
+    // Every edge of every tetrahedron, both ways, then deduplicated per ball.
+    std::vector<index_t> count(static_cast<std::size_t>(n), 0);
+    const index_t nt = t.n_simplices();
+    for (index_t s = 0; s < nt; ++s)
+      for (int a = 0; a < 4; ++a) count[t.simplices[4 * s + a]] += 3;
+    for (index_t i = 0; i < n; ++i) out.offsets[i + 1] = out.offsets[i] + count[i];
+    out.list.resize(static_cast<std::size_t>(out.offsets[n]));
+    std::vector<index_t> fill(out.offsets.begin(), out.offsets.end() - 1);
+    for (index_t s = 0; s < nt; ++s)
+      for (int a = 0; a < 4; ++a)
+        for (int b = 0; b < 4; ++b)
+          if (a != b) out.list[fill[t.simplices[4 * s + a]]++] = t.simplices[4 * s + b];
+    // Deduplicate in place, compacting.
+    index_t w = 0;
+    for (index_t i = 0; i < n; ++i) {
+      auto first = out.list.begin() + out.offsets[i], last = out.list.begin() + out.offsets[i + 1];
+      std::sort(first, last);
+      const auto end = std::unique(first, last);
+      out.offsets[i] = w;
+      for (auto it = first; it != end; ++it) out.list[w++] = *it;
+    }
+    out.offsets[n] = w;
+    out.list.resize(static_cast<std::size_t>(w));
+    return out;
+  }
+  // Degenerate centres: the balls that meet ball i (only they can cut it).
+  const BallTree tree(centers, radii);
+  std::vector<std::vector<index_t>> lists(static_cast<std::size_t>(n));
+  for (index_t i = 0; i < n; ++i) {
+    tree.visit_range(centers.row(i), -std::numeric_limits<double>::infinity(), radii[i],
+                     [&](index_t j, double) {
+                       if (j != i) lists[i].push_back(j);
+                       return true;
+                     });
+    std::sort(lists[i].begin(), lists[i].end());
+    out.offsets[i + 1] = out.offsets[i] + static_cast<index_t>(lists[i].size());
+  }
+  for (auto& l : lists) out.list.insert(out.list.end(), l.begin(), l.end());
+  return out;
+}
+
+}  // namespace detail
 
 void check_balls(const PointsView& centers, const double* radii) {
   check_points(centers, "centers");

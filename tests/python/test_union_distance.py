@@ -56,16 +56,17 @@ def test_outside_is_the_nearest_ball():
     assert np.all(d[~out] <= brute[~out] + 1e-12)  # at least as deep as the deepest ball
 
 
-@pytest.mark.parametrize("seed", [0, 1, 2])
-def test_inside_against_dense_boundary_samples(seed):
+@pytest.mark.parametrize("seed, n, per", [(0, 8, 60000), (1, 8, 60000), (2, 8, 60000),
+                                          (3, 40, 15000)])
+def test_inside_against_dense_boundary_samples(seed, n, per):
     rng = np.random.default_rng(seed)
-    c = rng.random((8, 3))
-    r = rng.uniform(0.3, 0.5, 8)
-    x = c[rng.integers(0, 8, 300)] + rng.normal(size=(300, 3)) * 0.15
+    c = rng.random((n, 3))
+    r = rng.uniform(0.3, 0.5, n) * (8 / n) ** (1 / 3)
+    x = c[rng.integers(0, n, 300)] + rng.normal(size=(300, 3)) * 0.15 * (8 / n) ** (1 / 3)
     d = sq.union_distance(c, r, x)
     inside = (np.linalg.norm(x[:, None] - c[None], axis=2) - r).min(1) < 0
     assert inside.sum() > 100
-    b = boundary_samples(c, r, 60000, seed)
+    b = boundary_samples(c, r, per, seed)
     sampled = cKDTree(b).query(x[inside])[0]
     exact = -d[inside]
     # samples overestimate the distance, by at most their spacing (~0.005 here)
