@@ -166,27 +166,50 @@ UnionVolume monte_carlo_volume(const PointsView& centers, const double* radii,
   }
   if (!(total > 0)) return out;
   const detail::BallTree tree(centers, radii);
-  std::mt19937_64 rng(options.seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::normal_distribution<double> normal(0.0, 1.0);
+  // Blocks of samples with generators of their own (seeded by the seed and the
+  // block number), summed in block order: the estimate does not depend on
+  // the number of threads.
+  constexpr index_t block = index_t{1} << 15;
+  const index_t n_blocks = (options.samples + block - 1) / block;
+  std::vector<double> sums(static_cast<std::size_t>(2 * n_blocks), 0.0);
+  detail::parallel_for(n_blocks, detail::worker_count(options.samples, block),
+                       [&](int, index_t first, index_t last) {
+    for (index_t b = first; b < last; ++b) {
+      std::seed_seq seq{static_cast<std::uint32_t>(options.seed),
+                        static_cast<std::uint32_t>(options.seed >> 32),
+                        static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(b >> 32)};
+      std::mt19937_64 rng(seq);
+      std::uniform_real_distribution<double> unit(0.0, 1.0);
+      std::normal_distribution<double> normal(0.0, 1.0);
+      double s1 = 0, s2 = 0;
+      const index_t count = std::min(block, options.samples - b * block);
+      for (index_t k = 0; k < count; ++k) {
+        const double pick = unit(rng) * total;
+        const auto it = std::upper_bound(cumulative.begin(), cumulative.end(), pick);
+        const index_t i = std::min<index_t>(it - cumulative.begin(), n - 1);
+        V3 g{normal(rng), normal(rng), normal(rng)};
+        const double gl = std::sqrt(detail::dot(g, g));
+        const double rho = radii[i] * std::cbrt(unit(rng)) / (gl > 0 ? gl : 1);
+        const double* c = centers.row(i);
+        const double x[3] = {c[0] + rho * g[0], c[1] + rho * g[1], c[2] + rho * g[2]};
+        index_t cover = 0;
+        tree.visit_range(x, -std::numeric_limits<double>::infinity(), 0.0,
+                         [&](index_t, double) {
+                           ++cover;
+                           return true;
+                         });
+        const double y = 1.0 / static_cast<double>(std::max<index_t>(cover, 1));
+        s1 += y;
+        s2 += y * y;
+      }
+      sums[2 * b] = s1;
+      sums[2 * b + 1] = s2;
+    }
+  });
   double s1 = 0, s2 = 0;
-  for (index_t k = 0; k < options.samples; ++k) {
-    const double pick = unit(rng) * total;
-    const auto it = std::upper_bound(cumulative.begin(), cumulative.end(), pick);
-    const index_t i = std::min<index_t>(it - cumulative.begin(), n - 1);
-    V3 g{normal(rng), normal(rng), normal(rng)};
-    const double gl = std::sqrt(detail::dot(g, g));
-    const double rho = radii[i] * std::cbrt(unit(rng)) / (gl > 0 ? gl : 1);
-    const double* c = centers.row(i);
-    const double x[3] = {c[0] + rho * g[0], c[1] + rho * g[1], c[2] + rho * g[2]};
-    index_t cover = 0;
-    tree.visit_range(x, -std::numeric_limits<double>::infinity(), 0.0, [&](index_t, double) {
-      ++cover;
-      return true;
-    });
-    const double y = 1.0 / static_cast<double>(std::max<index_t>(cover, 1));
-    s1 += y;
-    s2 += y * y;
+  for (index_t b = 0; b < n_blocks; ++b) {
+    s1 += sums[2 * b];
+    s2 += sums[2 * b + 1];
   }
   const double m = static_cast<double>(options.samples);
   const double mean = s1 / m;

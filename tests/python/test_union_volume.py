@@ -183,3 +183,16 @@ def test_bad_input():
         sq.union_volume(c, np.ones(5), method="monte_carlo", samples=1)
     with pytest.raises(sq.InvalidInputError, match=r"^seed must be"):
         sq.union_volume(c, np.ones(5), seed=-1)
+
+
+def test_monte_carlo_is_deterministic_whatever_the_threads(monkeypatch):
+    rng = np.random.default_rng(9)
+    c = rng.random((50, 3))
+    r = rng.uniform(0.1, 0.2, 50)
+    monkeypatch.setenv("SHAPEQUERY_NUM_THREADS", "1")
+    one = sq.union_volume(c, r, method="monte_carlo", samples=150000, seed=4)
+    monkeypatch.setenv("SHAPEQUERY_NUM_THREADS", "3")
+    three = sq.union_volume(c, r, method="monte_carlo", samples=150000, seed=4)
+    assert one == three
+    other = sq.union_volume(c, r, method="monte_carlo", samples=150000, seed=5)
+    assert other.volume != one.volume
