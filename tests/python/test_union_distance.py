@@ -146,3 +146,24 @@ def test_bad_input():
         sq.union_distance(c, np.ones(3), [[0, 0, 0], [np.nan, 0, 0]])
     with pytest.raises(sq.InvalidInputError, match=r"^radii\[2\] must be finite"):
         sq.union_distance(c, [1, 1, np.inf], c)
+
+
+def test_union_queries_from_four_threads():
+    from concurrent.futures import ThreadPoolExecutor
+
+    rng = np.random.default_rng(10)
+    c = rng.random((500, 3))
+    r = rng.uniform(0.05, 0.1, 500)
+    x = rng.random((500, 3))
+    calls = {
+        "volume": lambda: sq.union_volume(c, r).volume,
+        "monte_carlo": lambda: sq.union_volume(c, r, method="monte_carlo", samples=20000).volume,
+        "distance": lambda: sq.union_distance(c, r, x),
+        "boundary": lambda: sq.union_boundary_distance(c, r, x, per_ball=8).distances,
+        "dual": lambda: sq.dual_shape(c, r).triangles,
+    }
+    serial = {k: f() for k, f in calls.items()}
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        results = list(pool.map(lambda k: (k, calls[k]()), list(calls) * 3))
+    for k, value in results:
+        np.testing.assert_array_equal(value, serial[k], err_msg=k)

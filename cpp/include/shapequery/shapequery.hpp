@@ -27,3 +27,6 @@
 #include "shapequery/vertex_normals.hpp"
 #include "shapequery/winding_number.hpp"
 #include "shapequery/voronoi.hpp"
+#include "shapequery/dual_shape.hpp"
+#include "shapequery/union_distance.hpp"
+#include "shapequery/union_volume.hpp"
