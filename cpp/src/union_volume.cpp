@@ -56,24 +56,35 @@ double antiderivative(double h, double r, double D, double phi) {
 /// about the centre, the sum over faces at signed distance h of
 /// (h / 3) * integral over the face of min(1, r^3 / rho^3), each face split
 /// into triangles about the foot point of the centre.
-double ball_polytope_volume(const detail::Poly& p, double r) {
+/// Faces tagged k >= 0 lie on planes[k] (their exact normal and offset: a
+/// face that rounding left with almost no area would have a meaningless
+/// Newell normal); faces tagged -1 are the cube's.
+double ball_polytope_volume(const detail::Poly& p, double r,
+                            const std::vector<detail::Plane>& planes) {
   if (p.empty) return 0;
   double total = 0;
   for (std::size_t f = 0; f < p.tags.size(); ++f) {
     const int first = p.loop_offsets[f], k = p.loop_offsets[f + 1] - first;
-    // Newell's normal: outward for loops counter-clockwise seen from outside.
-    V3 n{0, 0, 0};
-    for (int e = 0; e < k; ++e) {
-      const V3& a = p.v[p.loop[first + e]];
-      const V3& b = p.v[p.loop[first + (e + 1) % k]];
-      n = detail::add(n, detail::cross(a, b));
+    V3 n;
+    double h;
+    if (p.tags[f] >= 0) {
+      n = planes[static_cast<std::size_t>(p.tags[f])].n;
+      h = planes[static_cast<std::size_t>(p.tags[f])].c;
+    } else {
+      // Newell's normal: outward for loops counter-clockwise seen from outside.
+      n = V3{0, 0, 0};
+      for (int e = 0; e < k; ++e) {
+        const V3& a = p.v[p.loop[first + e]];
+        const V3& b = p.v[p.loop[first + (e + 1) % k]];
+        n = detail::add(n, detail::cross(a, b));
+      }
+      const double len = std::sqrt(detail::dot(n, n));
+      if (!(len > 1e-12 * r * r)) continue;  // no area: contributes < 1e-12 r^3
+      n = detail::scale(n, 1 / len);
+      h = 0;
+      for (int e = 0; e < k; ++e) h += detail::dot(n, p.v[p.loop[first + e]]);
+      h /= k;
     }
-    const double len = std::sqrt(detail::dot(n, n));
-    if (!(len > 0)) continue;
-    n = detail::scale(n, 1 / len);
-    double h = 0;
-    for (int e = 0; e < k; ++e) h += detail::dot(n, p.v[p.loop[first + e]]);
-    h /= k;
     const V3 foot = detail::scale(n, h);
     double integral = 0;
     for (int e = 0; e < k; ++e) {
@@ -103,7 +114,8 @@ double ball_polytope_volume(const detail::Poly& p, double r) {
 /// planes of the neighbours that cross the ball, in coordinates centred on it.
 double cell_volume(const PointsView& centers, const double* radii, index_t i,
                    const index_t* nb, index_t count, detail::Clipper& clipper,
-                   detail::Poly& poly) {
+                   detail::Poly& poly, std::vector<detail::Plane>& planes) {
+  planes.clear();
   const double r = radii[i];
   if (r == 0) return 0;
   const double* ci = centers.row(i);
@@ -127,12 +139,12 @@ double cell_volume(const PointsView& centers, const double* radii, index_t i,
       poly = detail::box_poly(3, V3{-r, -r, -r}, V3{r, r, r});
       cut = true;
     }
-    const detail::Plane plane{detail::scale(d, 1 / dist), s, j};
-    clipper.clip(poly, plane, 1e-14 * r);
+    planes.push_back({detail::scale(d, 1 / dist), s, static_cast<index_t>(planes.size())});
+    clipper.clip(poly, planes.back(), 1e-14 * r);
     if (poly.empty) return 0;
   }
   if (!cut) return 4.0 / 3.0 * pi * r * r * r;
-  return std::min(ball_polytope_volume(poly, r), 4.0 / 3.0 * pi * r * r * r);
+  return std::min(ball_polytope_volume(poly, r, planes), 4.0 / 3.0 * pi * r * r * r);
 }
 
 UnionVolume exact_volume(const PointsView& centers, const double* radii, int threads) {
@@ -143,10 +155,12 @@ UnionVolume exact_volume(const PointsView& centers, const double* radii, int thr
   detail::parallel_for(n, detail::worker_count(n, 4096), [&](int, index_t begin, index_t end) {
     detail::Clipper clipper;
     detail::Poly poly;
+    std::vector<detail::Plane> planes;
     for (index_t i = begin; i < end; ++i)
       if (nb.keep[i])
         out.ball_volumes[i] = cell_volume(centers, radii, i, nb.list.data() + nb.offsets[i],
-                                          nb.offsets[i + 1] - nb.offsets[i], clipper, poly);
+                                          nb.offsets[i + 1] - nb.offsets[i], clipper, poly,
+                                          planes);
   });
   double sum = 0;
   for (double v : out.ball_volumes) sum += v;

@@ -196,3 +196,39 @@ def test_monte_carlo_is_deterministic_whatever_the_threads(monkeypatch):
     assert one == three
     other = sq.union_volume(c, r, method="monte_carlo", samples=150000, seed=5)
     assert other.volume != one.volume
+
+
+@pytest.mark.parametrize("a", [0.3, 0.5, 0.8])
+def test_cube_corner_balls_against_quadrature(a):
+    # Unit balls at the corners (+-a)^3: by symmetry the union is 8 copies of the
+    # corner ball cut by the positive octant (its power cell), integrated here by
+    # adaptive quadrature of the chord lengths (kinks passed to quad). Cospherical
+    # centres and several power planes through one point: degenerate faces.
+    from scipy.integrate import quad
+
+    lo = max(0.0, a - 1)
+
+    def chord(y: float, x: float) -> float:
+        h2 = 1 - (x - a) ** 2 - (y - a) ** 2
+        if h2 <= 0:
+            return 0.0
+        h = np.sqrt(h2)
+        return max(0.0, a + h - max(0.0, a - h))
+
+    def inner(x: float) -> float:
+        w2 = 1 - (x - a) ** 2
+        if w2 <= 0:
+            return 0.0
+        w = np.sqrt(w2)
+        y0, y1 = max(lo, a - w), a + w
+        k2 = w2 - a * a
+        kinks = [p for p in ([a - np.sqrt(k2), a + np.sqrt(k2)] if k2 > 0 else []) if y0 < p < y1]
+        return quad(chord, y0, y1, args=(x,), points=kinks or None, epsabs=1e-13,
+                    epsrel=1e-13, limit=200)[0]
+
+    xk = [p for p in (a - np.sqrt(1 - a * a), a + np.sqrt(1 - a * a)) if lo < p < a + 1]
+    piece = quad(inner, lo, a + 1, points=xk or None, epsabs=1e-12, epsrel=1e-12, limit=200)[0]
+    corners = np.array([[x, y, z] for x in (-a, a) for y in (-a, a) for z in (-a, a)])
+    u = sq.union_volume(corners, np.ones(8))
+    assert u.volume == pytest.approx(8 * piece, rel=1e-10)
+    assert u.ball_volumes == pytest.approx(np.full(8, piece), rel=1e-10)
