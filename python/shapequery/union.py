@@ -159,12 +159,14 @@ def union_distance(centers: ArrayLike, radii: ArrayLike, points: ArrayLike) -> n
     (q,) float64
         Positive outside the union, negative inside, 0 on the boundary; +inf
         for every point when there are no balls. Exact on both sides: outside
-        it is ``min_i(|x - c_i| - r_i)``; inside, the nearest boundary point is
-        the nearest point of one sphere, of the circle where two spheres meet,
-        or a point where three meet, and every such candidate within reach
-        that is inside no other ball is examined (a ball tree finds them). Cost
-        per point grows with the number of balls whose spheres pass within the
-        answer's distance of it (cubically, for the triple points).
+        it is ``min_i(|x - c_i| - r_i)``; inside, the boundary is the union of
+        the spheres' parts inside their own power cells (regular triangulation
+        of the balls), and the nearest point of such a patch is the sphere's
+        nearest point, or the nearest point of its circle with a neighbour, or
+        a point where a common neighbour's sphere crosses that circle. A ball
+        tree finds the spheres within reach. The cost per point grows with the
+        number of spheres passing within the answer's distance of it (about
+        0.3 ms a point in a union where every point is in ~5 balls).
 
     Examples
     --------

@@ -14,11 +14,14 @@ namespace shapequery {
 
 /// Signed distance from each point to the boundary of the union of the balls,
 /// positive outside. Outside the union it is exact: min_i(|x - c_i| - r_i).
-/// Inside it is exact as well: the nearest boundary point lies on one sphere,
-/// on the circle where two spheres meet, or at a point where three meet; all
-/// such candidates within reach that are inside no other ball are examined.
-/// A ball tree over the balls keeps each query near O(log n) for unions whose
-/// balls overlap boundedly. Parallel over the points.
+/// Inside it is exact as well: the boundary is the union of the spheres' parts
+/// inside their own power cells (from the regular triangulation of the balls,
+/// or the pairs of intersecting balls when the centres do not span 3-D), and
+/// the nearest point of such a patch is the sphere's nearest point, or the
+/// nearest point of its circle with a neighbour, or a point where a third
+/// sphere (a common neighbour) crosses that circle. A ball tree finds the
+/// spheres within reach, doubling the reach from twice the depth of the
+/// deepest ball until a candidate is found within it. Parallel over the points.
 /// @throws InvalidInput for bad balls (see check_balls) or non-finite points
 SHAPEQUERY_EXPORT std::vector<double> union_distance(const PointsView& centers,
                                                      const double* radii,
