@@ -11,8 +11,9 @@ spacing: one connected, heavily overlapping union), in one run:
   peer in numpy + scipy ``cKDTree`` (no library computes unions of balls: open3d and
   trimesh have none). The exact method's error is rounding; the Monte Carlo figures
   are printed with their one-sigma errors, so the ratio reads as time at that error.
-* ``dual_shape`` against ``regular_triangulation`` (the floor: the alpha shape is a
-  classification on top of the same triangulation).
+* ``dual_shape`` against ``regular_triangulation`` with one thread (the floor: the
+  alpha shape is a classification on top of the same triangulation, built
+  sequentially because CGAL's alpha shapes are not concurrent).
 * ``union_distance`` (10^5 query points near the boundary) and
   ``union_boundary_distance`` (64 points per ball), reported.
 
@@ -106,6 +107,8 @@ def main(argv: list[str] | None = None) -> int:
         w = r**2
         row: dict[str, Any] = {"n": n}
         t_floor, _ = best_of(lambda: sq.regular_triangulation(c, w), args.repeat)
+        # dual_shape inserts sequentially (CGAL's alpha shapes are not concurrent)
+        t_floor1, _ = best_of(lambda: sq.regular_triangulation(c, w, threads=1), args.repeat)
         t_exact, exact = best_of(lambda: sq.union_volume(c, r), args.repeat)
         t_mc, mc = best_of(lambda: sq.union_volume(c, r, method="monte_carlo", samples=samples),
                            args.repeat)
@@ -118,7 +121,8 @@ def main(argv: list[str] | None = None) -> int:
         x = c[pick] + direction * (r[pick] * rng.uniform(0.8, 1.2, q))[:, None]
         t_dist, _ = best_of(lambda: sq.union_distance(c, r, x), args.repeat)
         t_bd, bd = best_of(lambda: sq.union_boundary_distance(c, r, x[: min(q, n)]), args.repeat)
-        row.update(regular_triangulation=t_floor, union_volume_exact=t_exact,
+        row.update(regular_triangulation=t_floor, regular_triangulation_sequential=t_floor1,
+                   union_volume_exact=t_exact,
                    volume=exact.volume, union_volume_mc=t_mc, mc_volume=mc.volume,
                    mc_error=mc.standard_error, dual_shape=t_dual,
                    dual_euler=dual.euler_characteristic,
@@ -128,7 +132,7 @@ def main(argv: list[str] | None = None) -> int:
                    union_boundary_distance=t_bd, boundary_points=len(bd.points))
         print(f"\n{n} balls: volume {exact.volume:.6f} (exact), "
               f"{mc.volume:.6f} +- {mc.standard_error:.1e} (ours, {samples} samples)")
-        print(f"  regular_triangulation (floor) {t_floor:8.3f} s")
+        print(f"  regular_triangulation (floor) {t_floor:8.3f} s   (1 thread: {t_floor1:.3f} s)")
         print(f"  union_volume exact            {t_exact:8.3f} s   {t_exact / t_floor:5.2f}x floor")
         print(f"  union_volume monte_carlo      {t_mc:8.3f} s   {t_mc / t_floor:5.2f}x floor")
         if "scipy" in peers:
@@ -141,7 +145,8 @@ def main(argv: list[str] | None = None) -> int:
             row["scipy_mc_time_to_1e-6"] = need
             print(f"  scipy MC to a 1e-6 relative error: ~{need:.3g} s "
                   f"({need / t_exact:.3g}x the exact method)")
-        print(f"  dual_shape                    {t_dual:8.3f} s   {t_dual / t_floor:5.2f}x floor"
+        print(f"  dual_shape                    {t_dual:8.3f} s   {t_dual / t_floor1:5.2f}x "
+              "1-thread floor"
               f"   (V, E, F, T) = {tuple(row['dual_counts'])}, chi = {dual.euler_characteristic}")
         print(f"  union_distance ({q} points)  {t_dist:8.3f} s")
         print(f"  union_boundary_distance       {t_bd:8.3f} s   ({len(bd.points)} boundary points)")
