@@ -104,7 +104,7 @@ struct Union {
   /// crosses it. `near` and `circles` are scratch.
   double inside_distance(const V3& x, double depth, std::vector<std::pair<index_t, double>>& near,
                          std::vector<Circle>& circles) const {
-    double reach = 2 * depth;
+    double reach = 4 * depth;
     for (;;) {
       near.clear();
       tree.visit_range(x.data(), -reach, reach, [&](index_t i, double g) {
