@@ -54,3 +54,16 @@ TEST_CASE("union_volume: disjoint balls sum, bad radii throw", "[union_volume]")
   r[2] = NAN;
   CHECK_THROWS_AS(union_volume(view, r.data()), InvalidInput);
 }
+
+TEST_CASE("union_volume: cube-corner balls, planes through one point", "[union_volume]") {
+  // Unit balls at (+-0.3)^3: every piece is a ball cut by an octant, all equal;
+  // the total is 8 times the piece: 11.9837775918985 by adaptive quadrature
+  // (scipy, test_cube_corner_balls_against_quadrature).
+  std::vector<double> c;
+  for (int i = 0; i < 8; ++i)
+    c.insert(c.end(), {(i >> 2) ? 0.3 : -0.3, ((i >> 1) & 1) ? 0.3 : -0.3, (i & 1) ? 0.3 : -0.3});
+  const std::vector<double> r(8, 1.0);
+  const UnionVolume u = union_volume(points_view(c.data(), 8), r.data());
+  for (int i = 1; i < 8; ++i) CHECK(u.ball_volumes[i] == Approx(u.ball_volumes[0]).epsilon(1e-12));
+  CHECK(u.volume == Approx(11.983777591898535).epsilon(1e-10));
+}

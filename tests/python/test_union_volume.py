@@ -232,3 +232,15 @@ def test_cube_corner_balls_against_quadrature(a):
     u = sq.union_volume(corners, np.ones(8))
     assert u.volume == pytest.approx(8 * piece, rel=1e-10)
     assert u.ball_volumes == pytest.approx(np.full(8, piece), rel=1e-10)
+
+
+@given(st.integers(0, 2**32 - 1), st.sampled_from([0.0, 1e5]))
+def test_bounds_and_far_offsets(seed, offset):
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(5, 40))
+    c = rng.random((n, 3))
+    r = rng.uniform(0.05, 0.5, n)
+    u = sq.union_volume(c + offset, r)
+    assert ball(r).max() * (1 - 1e-12) <= u.volume <= ball(r).sum() * (1 + 1e-12)
+    assert np.all(u.ball_volumes >= 0)
+    assert u.volume == pytest.approx(sq.union_volume(c, r).volume, rel=1e-8)
