@@ -99,6 +99,9 @@ def main(argv: list[str] | None = None) -> int:
         except ImportError:
             print("scipy: not installed, Monte Carlo peer skipped")
             peers.discard("scipy")
+    # The first parallel triangulation starts TBB's workers: not a cost of any query.
+    sq.regular_triangulation(np.random.default_rng(9).random((2000, 3)), np.zeros(2000),
+                             threads=2)
     print(f"load average before: {loadavg()}  (cores: {os.cpu_count()})")
     results: dict[str, Any] = {"machine": platform.platform(), "python": platform.python_version(),
                                "load_before": loadavg(), "runs": []}
