@@ -56,16 +56,17 @@ def test_outside_is_the_nearest_ball():
     assert np.all(d[~out] <= brute[~out] + 1e-12)  # at least as deep as the deepest ball
 
 
-@pytest.mark.parametrize("seed", [0, 1, 2])
-def test_inside_against_dense_boundary_samples(seed):
+@pytest.mark.parametrize("seed, n, per", [(0, 8, 60000), (1, 8, 60000), (2, 8, 60000),
+                                          (3, 40, 15000)])
+def test_inside_against_dense_boundary_samples(seed, n, per):
     rng = np.random.default_rng(seed)
-    c = rng.random((8, 3))
-    r = rng.uniform(0.3, 0.5, 8)
-    x = c[rng.integers(0, 8, 300)] + rng.normal(size=(300, 3)) * 0.15
+    c = rng.random((n, 3))
+    r = rng.uniform(0.3, 0.5, n) * (8 / n) ** (1 / 3)
+    x = c[rng.integers(0, n, 300)] + rng.normal(size=(300, 3)) * 0.15 * (8 / n) ** (1 / 3)
     d = sq.union_distance(c, r, x)
     inside = (np.linalg.norm(x[:, None] - c[None], axis=2) - r).min(1) < 0
     assert inside.sum() > 100
-    b = boundary_samples(c, r, 60000, seed)
+    b = boundary_samples(c, r, per, seed)
     sampled = cKDTree(b).query(x[inside])[0]
     exact = -d[inside]
     # samples overestimate the distance, by at most their spacing (~0.005 here)
@@ -145,3 +146,24 @@ def test_bad_input():
         sq.union_distance(c, np.ones(3), [[0, 0, 0], [np.nan, 0, 0]])
     with pytest.raises(sq.InvalidInputError, match=r"^radii\[2\] must be finite"):
         sq.union_distance(c, [1, 1, np.inf], c)
+
+
+def test_union_queries_from_four_threads():
+    from concurrent.futures import ThreadPoolExecutor
+
+    rng = np.random.default_rng(10)
+    c = rng.random((500, 3))
+    r = rng.uniform(0.05, 0.1, 500)
+    x = rng.random((500, 3))
+    calls = {
+        "volume": lambda: sq.union_volume(c, r).volume,
+        "monte_carlo": lambda: sq.union_volume(c, r, method="monte_carlo", samples=20000).volume,
+        "distance": lambda: sq.union_distance(c, r, x),
+        "boundary": lambda: sq.union_boundary_distance(c, r, x, per_ball=8).distances,
+        "dual": lambda: sq.dual_shape(c, r).triangles,
+    }
+    serial = {k: f() for k, f in calls.items()}
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        results = list(pool.map(lambda k: (k, calls[k]()), list(calls) * 3))
+    for k, value in results:
+        np.testing.assert_array_equal(value, serial[k], err_msg=k)
