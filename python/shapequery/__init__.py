@@ -79,8 +79,6 @@ __all__ = [
     "NotClosedError",
     "NotSupportedError",
     "OrientedBox",
-    "PoleLabels",
-    "PowerCrust",
     "PolarBalls",
     "PoleLabels",
     "Poles",
