@@ -7,7 +7,6 @@ import numpy
 import numpy.typing
 import typing
 __all__: list[str] = ['BoundaryRule', 'BoxMethod', 'CentroidMethod', 'Closure', 'HullMethod', 'InsideMethod', 'NormalWeighting', 'SphereMethod', 'VertexArea', 'aabb', 'angle_deficits', 'bounding_cylinder', 'bounding_sphere', 'centroid', 'check_mesh', 'contains', 'convex_hull', 'delaunay', 'dual_shape', 'face_areas', 'face_normals', 'gaussian_curvature', 'in_convex_hull', 'locate', 'mass_properties', 'minimal_enclosing_ball', 'minimal_enclosing_ball_of_balls', 'minimal_enclosing_circle', 'oriented_bounding_box', 'poles', 'power_crust', 'power_diagram', 'regular_triangulation', 'sample_surface', 'topology', 'union_boundary_distance', 'union_distance', 'union_volume', 'vertex_areas', 'vertex_normals', 'voronoi', 'winding_number']
-__all__: list[str] = ['BoundaryRule', 'BoxMethod', 'CentroidMethod', 'Closure', 'HullMethod', 'InsideMethod', 'NormalWeighting', 'SphereMethod', 'VertexArea', 'aabb', 'angle_deficits', 'bounding_cylinder', 'bounding_sphere', 'centroid', 'check_mesh', 'contains', 'convex_hull', 'delaunay', 'face_areas', 'face_normals', 'gaussian_curvature', 'in_convex_hull', 'locate', 'mass_properties', 'minimal_enclosing_ball', 'minimal_enclosing_ball_of_balls', 'minimal_enclosing_circle', 'oriented_bounding_box', 'poles', 'power_crust', 'power_diagram', 'regular_triangulation', 'topology', 'vertex_areas', 'vertex_normals', 'voronoi', 'winding_number']
 class NormalWeighting:
     """
     Members:
