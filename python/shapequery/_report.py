@@ -232,7 +232,7 @@ def _diagrams_section(mesh: Mesh, w: Callable[[str], Any], run: Callable[..., An
 
 
 #: Surface samples the report's medial-axis section draws (area-uniform, seed 0).
-MEDIAL_SAMPLES = 20_000
+MEDIAL_SAMPLES = 10_000
 #: Gaussian noise added to them, in units of their bounding-box diagonal.
 MEDIAL_NOISE = 1e-7
 

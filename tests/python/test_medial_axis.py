@@ -192,13 +192,22 @@ def test_cli_on_npy_and_on_mesh_samples(tmp_path) -> None:
     assert re.search(r"^samples +4608$", result.stdout, re.M)  # the vertices
 
 
-@pytest.mark.xfail(reason="part 6a: exactly coplanar samples (the vertices of a planar-quad "
-                   "torus) give flat Delaunay cells whose circumcentres are infinite poles")
 def test_cli_on_exactly_coplanar_vertices(tmp_path) -> None:
+    # the vertices of planar quads: flat Delaunay cells, whose circumcentres are no poles
     mesh = tmp_path / "torus.ply"
     sq.save(mesh, sq.primitives.torus(major_segments=96, minor_segments=48))
     result = _run("medial-axis", str(mesh), "-o", str(tmp_path / "c"))
     assert result.returncode == 0, result.stderr
+    poles = sq.load(tmp_path / "c" / "poles.ply").vertices
+    assert np.isfinite(poles).all()
+
+
+@pytest.mark.xfail(reason="part 6b: on the 4608 grid vertices of a quad torus (many coincident "
+                   "poles) 966 poles stay unlabeled and the crust and power shape are empty")
+def test_crust_of_exactly_coplanar_vertices() -> None:
+    ma = sq.medial_axis(sq.primitives.torus(major_segments=96, minor_segments=48).vertices)
+    t = sq.topology(ma.crust)
+    assert t.is_closed and t.genus == 1
 
 
 def test_cli_errors(tmp_path) -> None:
@@ -217,7 +226,7 @@ def test_report_has_a_medial_axis_section() -> None:
     result = _run("report")
     assert result.returncode == 0, result.stderr
     out = result.stdout
-    assert "Medial axis (20000 area-uniform surface samples, seed 0, noise 1e-07" in out
+    assert "Medial axis (10000 area-uniform surface samples, seed 0, noise 1e-07" in out
     b_i = int(out.split("inner balls B_I")[1].split()[0])
     b_v = int(out.split("Voronoi balls B_V")[1].split()[0])
     assert b_v > b_i > 0  # the paper's Figure 1 finding
