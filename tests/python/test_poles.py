@@ -7,6 +7,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import shapequery as sq
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from scipy.spatial import Voronoi, cKDTree
 
 # --------------------------------------------------------------------------------------
@@ -291,3 +293,17 @@ def test_worker_count_and_python_threads_do_not_change_the_poles(monkeypatch):
         serial = sq.poles(s[:5000], threads=1)
         for p in pool.map(lambda _: sq.poles(s[:5000], threads=1), range(3)):
             np.testing.assert_array_equal(p.sample_poles, serial.sample_poles)
+
+
+@given(seed=st.integers(0, 2**32 - 1), shift=st.floats(-100, 100))
+@settings(max_examples=15)
+def test_poles_are_invariant_under_reordering_and_translation(seed, shift):
+    rng = np.random.default_rng(seed)
+    s, _ = ellipsoid_samples(300, seed % 1000)
+    s = s + 1e-3 * rng.normal(size=s.shape)
+    perm = rng.permutation(len(s))
+    a = sq.poles(s)
+    b = sq.poles(s[perm] + shift)
+    np.testing.assert_allclose(b.first_radius, a.first_radius[perm], rtol=1e-6)
+    np.testing.assert_allclose(b.second_radius, a.second_radius[perm], rtol=1e-6)
+    np.testing.assert_allclose(b.second - shift, a.second[perm], rtol=1e-6, atol=1e-6)
