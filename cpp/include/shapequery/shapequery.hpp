@@ -19,6 +19,7 @@
 #include "shapequery/minimal_enclosing_circle.hpp"
 #include "shapequery/oriented_bounding_box.hpp"
 #include "shapequery/points.hpp"
+#include "shapequery/poles.hpp"
 #include "shapequery/power_diagram.hpp"
 #include "shapequery/regular_triangulation.hpp"
 #include "shapequery/topology.hpp"
