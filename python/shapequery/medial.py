@@ -89,6 +89,16 @@ class Poles:
         return self.radii[self.sample_poles[:, 1]]
 
     @property
+    def owner(self) -> np.ndarray:
+        """(m,) int64: for each pole, the smallest index of a sample it is a pole of
+        (``sample_poles`` lists them all)."""
+        n = len(self.sample_poles)
+        owner = np.full(len(self), n, dtype=np.int64)
+        samples = np.repeat(np.arange(n, dtype=np.int64), 2)
+        np.minimum.at(owner, self.sample_poles.reshape(-1), samples)
+        return owner
+
+    @property
     def balls(self) -> Balls:
         """All polar balls."""
         return Balls(self.centers, self.radii)

@@ -149,6 +149,9 @@ def test_record_layout():
     assert p.sample_poles.dtype == np.int64 and p.sample_poles.shape == (len(s), 2)
     assert p.points is not None and p.points.shape == (len(s), 3)
     assert len(p.balls) == len(p)
+    owner = p.owner  # brute force: the smallest sample listing each pole
+    for j in range(0, len(p), 37):
+        assert owner[j] == np.flatnonzero((p.sample_poles == j).any(axis=1)).min()
     # convex: every first pole is a stand-in for infinity, no second pole is
     assert p.from_box[p.sample_poles[:, 0]].all()
     assert not p.from_box[p.sample_poles[:, 1]].any()
