@@ -20,6 +20,7 @@
 #include "shapequery/oriented_bounding_box.hpp"
 #include "shapequery/points.hpp"
 #include "shapequery/power_crust.hpp"
+#include "shapequery/poles.hpp"
 #include "shapequery/power_diagram.hpp"
 #include "shapequery/regular_triangulation.hpp"
 #include "shapequery/sample_surface.hpp"
