@@ -1,7 +1,7 @@
 // The power crust, worked on CGAL's regular triangulation of the poles
 // directly: labels, crust and power shape come from the one triangulation,
 // with no copy of its cells (an earlier version on the arrays of the public
-// power_diagram() needed ~40 % more memory and time).
+// power_diagram() needed ~25 % more memory, for the ridges of every edge).
 #include "shapequery/power_crust.hpp"
 
 #include "detail/regular_triangulation.hpp"
@@ -229,16 +229,32 @@ PowerCrust crust_of(Tr& tr, const PointsView& samples, const PolesView& poles,
   std::vector<Cell> edge_cell;
   std::vector<std::pair<Vertex, Vertex>> edge_ends;
   {
-    std::vector<Cell> star;
+    // The star of each vertex by a walk over the cells around it, marked in
+    // our own array: CGAL's incident_cells on a concurrent triangulation takes
+    // a slow thread-safe path.
+    std::vector<index_t> mark(static_cast<std::size_t>(n_cells), -1);
+    std::vector<Cell> stack;
     std::vector<Vertex> seen;
+    index_t round = 0;
     for (auto va : tr.finite_vertex_handles()) {
-      star.clear();
+      ++round;
       seen.clear();
-      tr.finite_incident_cells(va, std::back_inserter(star));
-      for (Cell c : star)
+      stack.assign(1, va->cell());
+      mark[va->cell()->info()] = round;
+      while (!stack.empty()) {
+        const Cell c = stack.back();
+        stack.pop_back();
+        const int at = c->index(va);
         for (int i = 0; i < 4; ++i) {
+          if (i == at) continue;
+          const Cell nb = c->neighbor(i);  // across a facet that holds va
+          if (mark[nb->info()] != round) {
+            mark[nb->info()] = round;
+            stack.push_back(nb);
+          }
           const Vertex vb = c->vertex(i);
-          if (vb->info() <= va->info() || std::find(seen.begin(), seen.end(), vb) != seen.end())
+          if (tr.is_infinite(vb) || vb->info() <= va->info() ||
+              std::find(seen.begin(), seen.end(), vb) != seen.end())
             continue;
           seen.push_back(vb);
           edges.push_back(va->info());
@@ -246,6 +262,7 @@ PowerCrust crust_of(Tr& tr, const PointsView& samples, const PolesView& poles,
           edge_cell.push_back(c);
           edge_ends.emplace_back(va, vb);
         }
+      }
     }
   }
   const auto n_edges = static_cast<index_t>(edges.size() / 2);
