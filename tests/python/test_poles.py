@@ -7,6 +7,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import shapequery as sq
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from scipy.spatial import Voronoi, cKDTree
 
 # --------------------------------------------------------------------------------------
@@ -147,6 +149,9 @@ def test_record_layout():
     assert p.sample_poles.dtype == np.int64 and p.sample_poles.shape == (len(s), 2)
     assert p.points is not None and p.points.shape == (len(s), 3)
     assert len(p.balls) == len(p)
+    owner = p.owner  # brute force: the smallest sample listing each pole
+    for j in range(0, len(p), 37):
+        assert owner[j] == np.flatnonzero((p.sample_poles == j).any(axis=1)).min()
     # convex: every first pole is a stand-in for infinity, no second pole is
     assert p.from_box[p.sample_poles[:, 0]].all()
     assert not p.from_box[p.sample_poles[:, 1]].any()
@@ -291,3 +296,17 @@ def test_worker_count_and_python_threads_do_not_change_the_poles(monkeypatch):
         serial = sq.poles(s[:5000], threads=1)
         for p in pool.map(lambda _: sq.poles(s[:5000], threads=1), range(3)):
             np.testing.assert_array_equal(p.sample_poles, serial.sample_poles)
+
+
+@given(seed=st.integers(0, 2**32 - 1), shift=st.floats(-100, 100))
+@settings(max_examples=15)
+def test_poles_are_invariant_under_reordering_and_translation(seed, shift):
+    rng = np.random.default_rng(seed)
+    s, _ = ellipsoid_samples(300, seed % 1000)
+    s = s + 1e-3 * rng.normal(size=s.shape)
+    perm = rng.permutation(len(s))
+    a = sq.poles(s)
+    b = sq.poles(s[perm] + shift)
+    np.testing.assert_allclose(b.first_radius, a.first_radius[perm], rtol=1e-6)
+    np.testing.assert_allclose(b.second_radius, a.second_radius[perm], rtol=1e-6)
+    np.testing.assert_allclose(b.second - shift, a.second[perm], rtol=1e-6, atol=1e-6)
