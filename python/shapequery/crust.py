@@ -16,7 +16,7 @@ exceeds ``deep_intersection``), and to the other side for the other pole of
 each of its samples, ``w = -cos`` of the angle between the two poles seen from
 the sample. The pole with the most one-sided evidence is labeled next (inner
 when its inner evidence is larger); its confidence is ``|in - out|``. Each pole
-leaves the queue once: the work is linear in the edges, whatever the noise.
+leaves the queue once: O(E log E) work for E edges, whatever the noise.
 Poles no evidence reaches stay unlabeled (0).
 """
 

@@ -71,7 +71,7 @@ struct PowerCrust {
 /// above), on the other side to the other pole of each of its samples (w = -cos
 /// of the angle between the two poles seen from the sample); the pole whose
 /// in/out evidence is the most one-sided is labeled next. Every pole is taken
-/// from the queue at most once (no recursion, work linear in the edges).
+/// from the queue at most once (no recursion; O(E log E) for E edges).
 /// Hidden poles (no power cell) still get labels through their samples.
 /// @throws InvalidInput for bad samples, poles (shapes, indices, non-finite
 ///         values, negative radii) or options
