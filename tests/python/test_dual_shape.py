@@ -140,3 +140,47 @@ def test_degenerate_and_bad_input():
         sq.dual_shape(flat, np.ones(5))
     with pytest.raises(sq.InvalidInputError, match=r"^radii\[0\] must be finite and >= 0"):
         sq.dual_shape(np.random.default_rng(0).random((10, 3)), -np.ones(10))
+
+
+def inner_polar_balls(p: np.ndarray, normals: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Inner poles from scipy's Voronoi diagram: per sample, the farthest vertex of its
+    cell on the inner side of the (known) outward normal; radius = distance to it."""
+    from scipy.spatial import Voronoi
+
+    vor = Voronoi(p)
+    best: dict[int, float] = {}
+    for s, region in enumerate(vor.point_region):
+        vs = [v for v in vor.regions[region] if v >= 0]
+        if not vs:
+            continue
+        d = vor.vertices[vs] - p[s]
+        dist = np.linalg.norm(d, axis=1)
+        dist[d @ normals[s] >= 0] = -1
+        k = int(np.argmax(dist))
+        if dist[k] > 0:
+            best[vs[k]] = float(dist[k])
+    idx = np.array(sorted(best))
+    return vor.vertices[idx], np.array([best[i] for i in idx])
+
+
+@pytest.mark.parametrize("shape, chi", [("torus", 0), ("sphere", 1)])
+def test_dual_shape_of_inner_polar_balls_is_the_solid(shape, chi):
+    # Amenta & Kolluri, Theorem 14: the dual shape of the inner polar balls of a dense
+    # sample is homotopy equivalent to the solid (solid torus: chi 0; ball: chi 1).
+    rng = np.random.default_rng(12)
+    n = 3000
+    if shape == "sphere":
+        normals = rng.normal(size=(n, 3))
+        normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+        p = normals * 1.0
+    else:
+        big, small = 1.0, 0.4
+        u, v = rng.random((2, 4 * n)) * 2 * np.pi
+        keep = rng.random(4 * n) < (big + small * np.cos(v)) / (big + small)
+        u, v = u[keep][:n], v[keep][:n]
+        normals = np.column_stack([np.cos(v) * np.cos(u), np.cos(v) * np.sin(u), np.sin(v)])
+        ring = big + small * np.cos(v)
+        p = np.column_stack([ring * np.cos(u), ring * np.sin(u), small * np.sin(v)])
+    p = p + rng.normal(scale=1e-4, size=p.shape)  # off the exact surface (no cospherical input)
+    c, r = inner_polar_balls(p, normals)
+    assert sq.dual_shape(c, r).euler_characteristic == chi

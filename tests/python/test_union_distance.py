@@ -167,3 +167,22 @@ def test_union_queries_from_four_threads():
         results = list(pool.map(lambda k: (k, calls[k]()), list(calls) * 3))
     for k, value in results:
         np.testing.assert_array_equal(value, serial[k], err_msg=k)
+
+
+def test_inner_polar_balls_hug_the_samples_closer_when_denser():
+    # Amenta & Kolluri: every sample lies on the union's boundary (Observation 1), and
+    # the boundary converges to the surface (Theorem 16): its distance to the samples
+    # shrinks with 8x the samples of a unit sphere.
+    from test_dual_shape import inner_polar_balls
+
+    rng = np.random.default_rng(13)
+    far, near = [], []
+    for n in (1000, 8000):
+        s = rng.normal(size=(n, 3))
+        s /= np.linalg.norm(s, axis=1, keepdims=True)
+        s += rng.normal(scale=1e-4, size=s.shape)
+        c, r = inner_polar_balls(s, s / np.linalg.norm(s, axis=1, keepdims=True))
+        far.append(sq.union_boundary_distance(c, r, s, per_ball=16).max)
+        near.append(np.abs(sq.union_distance(c, r, s)).max())
+    assert far[1] < far[0] / 2
+    assert max(near) < 1e-9
