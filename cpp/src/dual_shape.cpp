@@ -55,31 +55,30 @@ SimplicialComplex dual_shape(const PointsView& centers, const double* radii) {
   detail::map_vertices(rt, rt.finite_vertex_handles(), centers, weights.data(),
                        static_cast<index_t>(rt.number_of_vertices()));
   const AlphaShape shape(rt, 0);  // takes rt's contents (swap)
-  using CT = AlphaShape::Classification_type;
-  const CT kinds[3] = {AlphaShape::INTERIOR, AlphaShape::REGULAR, AlphaShape::SINGULAR};
 
   SimplicialComplex out;
   for (auto v : shape.finite_vertex_handles())
     if (shape.classify(v) != AlphaShape::EXTERIOR) out.vertices.push_back(v->info());
   std::sort(out.vertices.begin(), out.vertices.end());
 
+  // One pass over each kind of simplex (CGAL's get_alpha_shape_* walk them
+  // once per classification).
   std::vector<std::array<index_t, 2>> edges;
-  std::vector<AlphaShape::Edge> es;
-  for (CT kind : kinds) shape.get_alpha_shape_edges(std::back_inserter(es), kind);
-  for (const auto& e : es) {
-    std::array<index_t, 2> r{e.first->vertex(e.second)->info(), e.first->vertex(e.third)->info()};
+  for (auto it = shape.finite_edges_begin(); it != shape.finite_edges_end(); ++it) {
+    if (shape.classify(*it) == AlphaShape::EXTERIOR) continue;
+    std::array<index_t, 2> r{it->first->vertex(it->second)->info(),
+                             it->first->vertex(it->third)->info()};
     std::sort(r.begin(), r.end());
     edges.push_back(r);
   }
   append_sorted(edges, out.edges);
 
   std::vector<std::array<index_t, 3>> triangles;
-  std::vector<AlphaShape::Facet> fs;
-  for (CT kind : kinds) shape.get_alpha_shape_facets(std::back_inserter(fs), kind);
-  for (const auto& f : fs) {
+  for (auto it = shape.finite_facets_begin(); it != shape.finite_facets_end(); ++it) {
+    if (shape.classify(*it) == AlphaShape::EXTERIOR) continue;
     std::array<index_t, 3> r{};
     for (int k = 0, m = 0; k < 4; ++k)
-      if (k != f.second) r[m++] = f.first->vertex(k)->info();
+      if (k != it->second) r[m++] = it->first->vertex(k)->info();
     std::sort(r.begin(), r.end());
     triangles.push_back(r);
   }
