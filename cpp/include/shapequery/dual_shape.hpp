@@ -10,10 +10,10 @@ namespace shapequery {
 
 /// The dual complex of the union of the balls (centers[i], radii[i]): the
 /// nerve of the balls cut by their power cells, homotopy equivalent to the
-/// union. It is the weighted alpha shape at alpha = 0: CGAL's
-/// Fixed_alpha_shape_3 over Regular_triangulation_3 (weights radii^2, exact
-/// predicates); every simplex classified INTERIOR, REGULAR or SINGULAR is
-/// kept. Indices are into `centers` (identical balls: the first of them;
+/// union. It is the weighted alpha shape at alpha = 0 over CGAL's
+/// Regular_triangulation_3 (weights radii^2), classified with the exact
+/// predicates and the rule of CGAL's Fixed_alpha_shape_3 (every simplex it
+/// calls INTERIOR, REGULAR or SINGULAR is kept), on arrays and in parallel. Indices are into `centers` (identical balls: the first of them;
 /// hidden balls are in no simplex). Simplices list their vertices ascending,
 /// and each list is sorted.
 /// @throws InvalidInput for bad balls (see check_balls)
