@@ -11,6 +11,7 @@
 
 #include "detail/delaunay_triangulation.hpp"
 #include "detail/parallel.hpp"
+#include "detail/power_vertex.hpp"
 #include "detail/vertex_groups.hpp"
 #include "shapequery/error.hpp"
 
@@ -160,12 +161,20 @@ Poles poles_of(Tr& tr, const PointsView& samples) {
         return h->info() < n ? input[h->info()] : h->info();
       };
       std::sort(v, v + 4, [&](auto a, auto b) { return key(a) < key(b); });
-      const auto& p0 = v[0]->point();
-      const auto cc = CGAL::circumcenter(p0, v[1]->point(), v[2]->point(), v[3]->point());
-      center[3 * k] = cc.x();
-      center[3 * k + 1] = cc.y();
-      center[3 * k + 2] = cc.z();
-      radius[k] = std::sqrt(CGAL::squared_distance(cc, p0));
+      double xyz[4][3];
+      const double* corners[4];
+      for (int i = 0; i < 4; ++i) {
+        const auto& q = v[i]->point();
+        xyz[i][0] = q.x();
+        xyz[i][1] = q.y();
+        xyz[i][2] = q.z();
+        corners[i] = xyz[i];
+      }
+      double* cc = center.data() + 3 * k;
+      detail::power_vertex(corners, nullptr, cc);
+      radius[k] = std::sqrt((cc[0] - xyz[0][0]) * (cc[0] - xyz[0][0]) +
+                            (cc[1] - xyz[0][1]) * (cc[1] - xyz[0][1]) +
+                            (cc[2] - xyz[0][2]) * (cc[2] - xyz[0][2]));
       c->info() = k;
       if (!std::isfinite(radius[k])) continue;  // a nearly flat cell, rounded to infinity
       const std::uint64_t r = bits(radius[k]);

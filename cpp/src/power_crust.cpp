@@ -4,6 +4,7 @@
 // power_diagram() needed ~25 % more memory, for the ridges of every edge).
 #include "shapequery/power_crust.hpp"
 
+#include "detail/power_vertex.hpp"
 #include "detail/regular_triangulation.hpp"
 
 #include <algorithm>
@@ -61,58 +62,6 @@ void check_input(const PointsView& samples, const PolesView& poles,
                        number(options.deep_intersection));
   if (!(options.box_margin >= 0) || !std::isfinite(options.box_margin))
     throw InvalidInput("box_margin must be finite and >= 0, got " + number(options.box_margin));
-}
-
-/// The power vertex of a cell (the point of equal power distance |x - p|^2 - w
-/// to its four weighted points), by Cramer's rule relative to the first
-/// point in T. Real is double or __float128.
-template <class Real>
-bool cramer(const double* centers, const double* weights, const index_t* cell, double* out,
-            double min_sine) {
-  Real a[3], r[3][3], rhs[3];
-  for (int c = 0; c < 3; ++c) a[c] = centers[3 * cell[0] + c];
-  for (int k = 0; k < 3; ++k) {
-    Real len2 = 0;
-    for (int c = 0; c < 3; ++c) {
-      r[k][c] = Real(centers[3 * cell[k + 1] + c]) - a[c];
-      len2 += r[k][c] * r[k][c];
-    }
-    rhs[k] = (len2 - (Real(weights[cell[k + 1]]) - Real(weights[cell[0]]))) / 2;
-  }
-  const Real m0 = r[1][1] * r[2][2] - r[1][2] * r[2][1];
-  const Real m1 = r[1][2] * r[2][0] - r[1][0] * r[2][2];
-  const Real m2 = r[1][0] * r[2][1] - r[1][1] * r[2][0];
-  const Real det = r[0][0] * m0 + r[0][1] * m1 + r[0][2] * m2;
-  if (min_sine > 0) {
-    // |det| / (|b| |c| |e|): small for a nearly flat cell, whose power vertex
-    // double arithmetic cannot place (the poles of one sample are nearly
-    // cospherical with it, so the crust has many such cells).
-    double l[3];
-    for (int k = 0; k < 3; ++k)
-      l[k] = std::sqrt(double(r[k][0] * r[k][0] + r[k][1] * r[k][1] + r[k][2] * r[k][2]));
-    if (!(std::abs(double(det)) > min_sine * l[0] * l[1] * l[2])) return false;
-  }
-  // x = (rhs0 (c x e) + rhs1 (e x b) + rhs2 (b x c)) / det
-  const Real ce[3] = {m0, m1, m2};
-  const Real eb[3] = {r[2][1] * r[0][2] - r[2][2] * r[0][1], r[2][2] * r[0][0] - r[2][0] * r[0][2],
-                      r[2][0] * r[0][1] - r[2][1] * r[0][0]};
-  const Real bc[3] = {r[0][1] * r[1][2] - r[0][2] * r[1][1], r[0][2] * r[1][0] - r[0][0] * r[1][2],
-                      r[0][0] * r[1][1] - r[0][1] * r[1][0]};
-  for (int c = 0; c < 3; ++c)
-    out[c] = double(a[c] + (rhs[0] * ce[c] + rhs[1] * eb[c] + rhs[2] * bc[c]) / det);
-  return true;
-}
-
-/// The power vertex in double, or in quadruple precision for a nearly flat cell.
-void power_vertex(const double* centers, const double* weights, const index_t* cell,
-                  double* out) {
-#ifdef __SIZEOF_FLOAT128__
-  if (!cramer<double>(centers, weights, cell, out, 1e-5))
-    cramer<__float128>(centers, weights, cell, out, 0.0);
-#else
-  if (!cramer<long double>(centers, weights, cell, out, 1e-5))
-    cramer<long double>(centers, weights, cell, out, 0.0);
-#endif
 }
 
 /// CGAL's cell circulator about edge (c, i, j) turns counter-clockwise about
@@ -391,10 +340,15 @@ PowerCrust crust_of(Tr& tr, const PointsView& samples, const PolesView& poles,
       index_t& id = cell_vertex[cell->info()];
       if (id < 0) {
         id = static_cast<index_t>(out.vertices.size() / 3);
-        index_t v[4];
-        for (int i = 0; i < 4; ++i) v[i] = cell->vertex(i)->info();
+        const double* p[4];
+        double w[4];
+        for (int i = 0; i < 4; ++i) {
+          const index_t v = cell->vertex(i)->info();
+          p[i] = centers.data() + 3 * v;
+          w[i] = weights[v];
+        }
         double x[3];
-        power_vertex(centers.data(), weights.data(), v, x);
+        detail::power_vertex(p, w, x);
         out.vertices.insert(out.vertices.end(), x, x + 3);
       }
       out.face_indices.push_back(id);

@@ -202,8 +202,6 @@ def test_cli_on_exactly_coplanar_vertices(tmp_path) -> None:
     assert np.isfinite(poles).all()
 
 
-@pytest.mark.xfail(reason="part 6b: on the 4608 grid vertices of a quad torus (many coincident "
-                   "poles) 966 poles stay unlabeled and the crust and power shape are empty")
 def test_crust_of_exactly_coplanar_vertices() -> None:
     ma = sq.medial_axis(sq.primitives.torus(major_segments=96, minor_segments=48).vertices)
     t = sq.topology(ma.crust)

@@ -141,6 +141,18 @@ def test_no_sample_strictly_inside_a_polar_ball_and_radii_are_distances(rng):
     assert np.all(np.einsum("ij,ij->i", p.first - s, p.second - s) < 0)
 
 
+def test_nearly_flat_cells_of_grid_vertices_give_empty_polar_balls():
+    # The vertices of a quad torus are cocircular in rings and coplanar in
+    # quads: nearly flat Delaunay cells, whose circumcentres double arithmetic
+    # misplaces (before the quadruple-precision fallback, 153 of these balls
+    # held samples, up to 96 % of their radius deep).
+    s = sq.primitives.torus(major_segments=96, minor_segments=48).vertices
+    p = sq.poles(s)
+    nearest, _ = cKDTree(s).query(p.centers)
+    assert np.all(nearest >= p.radii * (1 - 1e-9))
+    assert np.all(np.einsum("ij,ij->i", p.first - s, p.second - s) < 0)
+
+
 def test_record_layout():
     s, _ = sphere_samples(400, 3)
     p = sq.poles(s)
