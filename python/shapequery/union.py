@@ -255,9 +255,10 @@ def dual_shape(centers: ArrayLike, radii: ArrayLike) -> SimplicialComplex:
 
     Edelsbrunner's dual complex: a simplex for every set of balls whose pieces
     (each ball cut by its power cell) share a point. It is the weighted alpha
-    shape at alpha = 0 (CGAL's ``Fixed_alpha_shape_3`` over
-    ``Regular_triangulation_3``, weights ``radii**2``, exact predicates: all
-    simplices classified INTERIOR, REGULAR or SINGULAR), and by the nerve
+    shape at alpha = 0 over CGAL's ``Regular_triangulation_3`` (weights
+    ``radii**2``), classified with exact predicates by the rule of CGAL's
+    ``Fixed_alpha_shape_3``: all simplices it calls INTERIOR, REGULAR or
+    SINGULAR), and by the nerve
     theorem it is homotopy equivalent to the union: the same Euler
     characteristic (a ring of balls: 0; one blob: 1; a hollow shell: 2).
 
