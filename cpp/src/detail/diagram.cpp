@@ -11,6 +11,7 @@
 
 #include "detail/convex_clip.hpp"
 #include "detail/parallel.hpp"
+#include "detail/power_vertex.hpp"
 #include "shapequery/error.hpp"
 
 namespace shapequery::detail {
@@ -78,15 +79,14 @@ std::vector<double> circumcentres(const Triangulation& t, const PointsView& poin
         out[2 * s] = a[0] + (c[1] * bb - b[1] * cc) / det;
         out[2 * s + 1] = a[1] + (b[0] * cc - c[0] * bb) / det;
       } else {
-        const V3 b = sub(row3(points, v[1]), a), c = sub(row3(points, v[2]), a),
-                 e = sub(row3(points, v[3]), a);
-        const double bb = dot(b, b) - (weights ? weights[v[1]] - wa : 0.0);
-        const double cc = dot(c, c) - (weights ? weights[v[2]] - wa : 0.0);
-        const double ee = dot(e, e) - (weights ? weights[v[3]] - wa : 0.0);
-        const V3 ce = cross(c, e), eb = cross(e, b), bc = cross(b, c);
-        const double det = 2 * dot(b, ce);
-        const V3 x = scale(add(add(scale(ce, bb), scale(eb, cc)), scale(bc, ee)), 1 / det);
-        for (int c3 = 0; c3 < 3; ++c3) out[3 * s + c3] = a[c3] + x[c3];
+        // Nearly flat tetrahedra (nearly cospherical points) in quadruple precision.
+        const double* corner[4];
+        double w[4];
+        for (int i = 0; i < 4; ++i) {
+          corner[i] = points.row(v[i]);
+          w[i] = weights ? weights[v[i]] : 0.0;
+        }
+        power_vertex(corner, weights ? w : nullptr, out.data() + 3 * s);
       }
     }
   });
