@@ -247,3 +247,18 @@ def test_3d_ridges_turn_counter_clockwise_about_their_points(fresh_rng):
         assert np.dot(normal, p[b] - p[a]) > -1e-12
         checked += 1
     assert checked > 1000
+
+
+def test_nearly_flat_cells_have_empty_voronoi_balls():
+    # Exact surface samples of a planar-quad torus: many nearly flat Delaunay
+    # cells, whose circumcentres double-precision Cramer put at infinity or far
+    # off (quadruple precision since); every Voronoi ball must be empty.
+    from scipy.spatial import cKDTree
+
+    torus = sq.primitives.torus()
+    p = sq.sample_surface(torus, 20000, seed=0).points
+    d, v = sq.delaunay(p), sq.voronoi(p)
+    assert np.isfinite(v.vertices).all()
+    r = np.linalg.norm(v.vertices - p[d.simplices[:, 0]], axis=1)
+    nearest, _ = cKDTree(p).query(v.vertices)
+    assert np.all(nearest >= r * (1 - 1e-9))
