@@ -39,6 +39,7 @@ from pathlib import Path
 from typing import Any, Callable
 
 import numpy as np
+from _samples import torus_samples  # benchmarks/ is on sys.path when run as a script
 
 REPO = Path(__file__).resolve().parent.parent
 RAW_SOURCE = REPO / "benchmarks" / "cgal_raw"
@@ -57,26 +58,6 @@ def best_of(fn: Callable[[], Any], repeat: int) -> tuple[float, Any]:
 
 def uniform(n: int, seed: int = 0) -> np.ndarray:
     return np.random.default_rng(seed).random((n, 3))
-
-
-def torus_samples(n: int, seed: int = 1, major: float = 1.0, minor: float = 0.35,
-                  noise: float = 1e-3) -> np.ndarray:
-    """Area-uniform samples of a torus (rejection on the minor angle), Gaussian noise of
-    ``noise * minor``: points near, not on, a surface (exactly cospherical or coplanar
-    samples would force CGAL into exact arithmetic)."""
-    rng = np.random.default_rng(seed)
-    out = []
-    count = 0
-    while count < n:
-        u = rng.random(2 * n) * 2 * np.pi
-        v = rng.random(2 * n) * 2 * np.pi
-        keep = rng.random(2 * n) < (major + minor * np.cos(v)) / (major + minor)
-        u, v = u[keep], v[keep]
-        ring = major + minor * np.cos(v)
-        out.append(np.column_stack([ring * np.cos(u), ring * np.sin(u), minor * np.sin(v)]))
-        count += len(u)
-    p = np.concatenate(out)[:n]
-    return p + rng.normal(scale=noise * minor, size=p.shape)
 
 
 def weights_for(points: np.ndarray, seed: int = 2) -> np.ndarray:

@@ -33,6 +33,7 @@ from pathlib import Path
 from typing import Any, Callable
 
 import numpy as np
+from _samples import torus_samples  # benchmarks/ is on sys.path when run as a script
 
 REPO = Path(__file__).resolve().parent.parent
 TARGET = 1.3
@@ -51,24 +52,6 @@ def best_of(fn: Callable[[], Any], repeat: int) -> tuple[float, float, Any]:
         if wall < best:
             best, cpu = wall, c
     return best, cpu, result
-
-
-def torus_samples(n: int, seed: int = 1, major: float = 1.0, minor: float = 0.35,
-                  noise: float = 1e-4) -> np.ndarray:
-    """Area-uniform samples of a torus (rejection on the minor angle) with Gaussian noise
-    of ``noise * minor`` (a little: exactly cospherical samples force exact arithmetic)."""
-    rng = np.random.default_rng(seed)
-    out, count = [], 0
-    while count < n:
-        u = rng.random(2 * n) * 2 * np.pi
-        v = rng.random(2 * n) * 2 * np.pi
-        keep = rng.random(2 * n) < (major + minor * np.cos(v)) / (major + minor)
-        u, v = u[keep], v[keep]
-        ring = major + minor * np.cos(v)
-        out.append(np.column_stack([ring * np.cos(u), ring * np.sin(u), minor * np.sin(v)]))
-        count += len(u)
-    p = np.concatenate(out)[:n]
-    return p + rng.normal(scale=noise * minor, size=p.shape)
 
 
 def box_corners(points: np.ndarray, scale: float = 2.0) -> np.ndarray:
@@ -163,7 +146,7 @@ def main(argv: list[str] | None = None) -> int:
     rows: list[dict] = []
     targets: list[tuple[str, bool]] = []
     for n in sizes:
-        points = torus_samples(n)
+        points = torus_samples(n, noise=1e-4)
         for t in threads:
             for _ in range(args.warmup):  # first calls pay the page faults of fresh memory
                 sq.delaunay(points, threads=t)

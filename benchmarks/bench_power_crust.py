@@ -28,6 +28,7 @@ from pathlib import Path
 from typing import Any, Callable
 
 import numpy as np
+from _samples import torus_samples  # benchmarks/ is on sys.path when run as a script
 
 REPO = Path(__file__).resolve().parent.parent
 DATA = REPO.parent / "shared" / "data" / "meshes"
@@ -44,35 +45,14 @@ def best_of(fn: Callable[[], Any], repeat: int) -> tuple[float, Any]:
     return best, result
 
 
-def torus_samples(n: int, seed: int = 1, major: float = 1.0, minor: float = 0.35,
-                  noise: float = 1e-3) -> np.ndarray:
-    """Area-uniform torus samples with Gaussian noise of ``noise * minor``."""
-    rng = np.random.default_rng(seed)
-    out, count = [], 0
-    while count < n:
-        u = rng.random(2 * n) * 2 * np.pi
-        v = rng.random(2 * n) * 2 * np.pi
-        keep = rng.random(2 * n) < (major + minor * np.cos(v)) / (major + minor)
-        u, v = u[keep], v[keep]
-        ring = major + minor * np.cos(v)
-        out.append(np.column_stack([ring * np.cos(u), ring * np.sin(u), minor * np.sin(v)]))
-        count += len(u)
-    p = np.concatenate(out)[:n]
-    return p + rng.normal(scale=noise * minor, size=p.shape)
+def mesh_samples(mesh: Any, n: int, seed: int = 2, noise: float = 1e-4) -> np.ndarray:
+    """Area-uniform samples of a mesh (``sq.sample_surface``), noise relative to its diagonal."""
+    import shapequery as sq
 
-
-def mesh_samples(vertices: np.ndarray, triangles: np.ndarray, n: int, seed: int = 2,
-                 noise: float = 1e-4) -> np.ndarray:
-    """Area-uniform samples of a triangle mesh, noise relative to its diagonal."""
-    rng = np.random.default_rng(seed)
-    a, b, c = (vertices[triangles[:, i]] for i in range(3))
-    area = 0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1)
-    f = rng.choice(len(triangles), size=n, p=area / area.sum())
-    r1, r2 = rng.random((2, n))
-    s = np.sqrt(r1)[:, None]
-    p = (1 - s) * a[f] + s * (1 - r2[:, None]) * b[f] + s * r2[:, None] * c[f]
-    diag = np.linalg.norm(vertices.max(0) - vertices.min(0))
-    return p + rng.normal(scale=noise * diag, size=p.shape)
+    p = sq.sample_surface(mesh, n, seed=seed).points
+    v = np.asarray(mesh.vertices)
+    diag = np.linalg.norm(v.max(0) - v.min(0))
+    return p + np.random.default_rng(seed).normal(scale=noise * diag, size=p.shape)
 
 
 def loadavg() -> str:
@@ -133,9 +113,7 @@ def main(argv: list[str] | None = None) -> int:
     for n in sizes:
         datasets = [("torus", torus_samples(n), None)]
         if mesh is not None:
-            v = np.asarray(mesh.vertices)
-            datasets.append((Path(args.mesh).stem, mesh_samples(v, np.asarray(mesh.triangles), n),
-                             mesh))
+            datasets.append((Path(args.mesh).stem, mesh_samples(mesh, n), mesh))
         for name, samples, m in datasets:
             row = run(sq, name, samples, m, args.threads, args.repeat)
             rows.append(row)

@@ -99,18 +99,12 @@ class PowerCrust:
     n_open_faces: int
 
 
-def _canonical_poles(poles: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    try:
-        centers, radii, sample_poles, from_box = (
-            poles.centers, poles.radii, poles.sample_poles, poles.from_box)
-    except AttributeError:
-        raise InvalidInputError(
-            "poles must be a Poles record (shapequery.poles), got " + type(poles).__name__
-        ) from None
-    box = np.ascontiguousarray(from_box, dtype=np.bool_).view(np.uint8)
-    return (np.ascontiguousarray(centers, dtype=np.float64),
-            np.ascontiguousarray(radii, dtype=np.float64),
-            np.ascontiguousarray(sample_poles, dtype=np.int64), box)
+def _canonical_poles(poles: Poles) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    # Views, not copies, for a record made by shapequery.poles.
+    box = np.ascontiguousarray(poles.from_box, dtype=np.bool_).view(np.uint8)
+    return (np.ascontiguousarray(poles.centers, dtype=np.float64),
+            np.ascontiguousarray(poles.radii, dtype=np.float64),
+            np.ascontiguousarray(poles.sample_poles, dtype=np.int64), box)
 
 
 def _check_options(deep_intersection: float, box_margin: float) -> tuple[float, float]:
@@ -123,12 +117,12 @@ def _check_options(deep_intersection: float, box_margin: float) -> tuple[float, 
     return deep, margin
 
 
-def _poles_of(p: np.ndarray, poles: Any, threads: Optional[int]) -> Any:  # noqa: UP007
-    if poles is not None:
-        return poles
+def _poles_of(p: np.ndarray, poles: Any, threads: Optional[int]) -> Poles:  # noqa: UP007
+    from .medial import _check_poles
     from .medial import poles as compute_poles
 
-    return compute_poles(p, threads=threads)
+    # The same check as polar_balls: a Poles record of these very points.
+    return _check_poles(p, poles) if poles is not None else compute_poles(p, threads=threads)
 
 
 def label_poles(

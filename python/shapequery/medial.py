@@ -209,6 +209,9 @@ def _check_poles(p: np.ndarray, value: Any) -> Poles:
     if value.sample_poles.shape != (len(p), 2):
         raise InvalidInputError(
             f"poles are of {value.sample_poles.shape[0]} samples, but points has {len(p)} rows")
+    bad = np.flatnonzero(~np.isfinite(p).all(axis=1))
+    if bad.size:  # named before the comparison below, which NaN would fail
+        raise InvalidInputError(f"points[{int(bad[0])}] is not finite: {tuple(p[bad[0]])}")
     if value.points is not p and not np.array_equal(value.points, p):
         raise InvalidInputError("poles were computed for other points than these")
     return value

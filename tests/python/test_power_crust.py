@@ -11,6 +11,8 @@ triangulation with inner vertices, from scipy-independent enumeration).
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 import shapequery as sq
@@ -262,12 +264,19 @@ def test_bad_input():
         sq.label_poles(s, poles, deep_intersection=1.5)
     with pytest.raises(sq.InvalidInputError, match="box_margin"):
         sq.power_crust(s, poles=poles, box_margin=-1)
-    with pytest.raises(sq.InvalidInputError, match=r"sample_poles must have shape \(100, 2\)"):
+    with pytest.raises(sq.InvalidInputError, match=r"poles are of 200 samples, but points has 100"):
         sq.power_crust(s[:100], poles=poles)
     bad = s.copy()
     bad[7, 1] = np.nan
-    with pytest.raises(sq.InvalidInputError, match=r"samples\[7\] is not finite"):
+    with pytest.raises(sq.InvalidInputError, match=r"points\[7\] is not finite"):
         sq.label_poles(bad, poles)
+    with pytest.raises(sq.InvalidInputError, match=r"points\[7\] is not finite"):
+        sq.label_poles(bad)
+    # Poles of other points of the same count: refused, not silently used.
+    with pytest.raises(sq.InvalidInputError, match="computed for other points"):
+        sq.label_poles(s * 2, poles)
+    with pytest.raises(sq.InvalidInputError, match="computed for other points"):
+        sq.power_crust(s[::-1], poles=poles)
     with pytest.raises(sq.InvalidInputError, match="poles must be a Poles record"):
         sq.power_crust(s, poles=object())  # type: ignore[arg-type]
     with pytest.raises(sq.InvalidInputError, match="points"):
@@ -302,13 +311,11 @@ def test_labels_invariant_under_sample_order_and_power_of_two_scaling(seed, expo
     perm = np.random.default_rng(seed).permutation(len(s))
     scale = 2.0**exponent
 
-    class Moved:
-        centers = poles.centers * scale
-        radii = poles.radii * scale
-        sample_poles = poles.sample_poles[perm]
-        from_box = poles.from_box
-
-    moved = sq.label_poles(s[perm] * scale, Moved())  # type: ignore[arg-type]
+    moved_points = s[perm] * scale
+    moved_poles = dataclasses.replace(
+        poles, points=moved_points, centers=poles.centers * scale, radii=poles.radii * scale,
+        sample_poles=poles.sample_poles[perm])
+    moved = sq.label_poles(moved_points, moved_poles)
     np.testing.assert_array_equal(moved.labels, base.labels)
     np.testing.assert_allclose(moved.confidence, base.confidence, rtol=1e-12, atol=0)
 
