@@ -15,6 +15,9 @@ endif()
 option(SHAPEQUERY_BUILD_PYTHON "Build the Python extension module" ${_shapequery_python_default})
 option(SHAPEQUERY_BUILD_TESTS "Build the C++ tests (Catch2)" OFF)
 option(SHAPEQUERY_USE_LIBMVEC "Vectorised atan2 from glibc's libmvec where available" ON)
+# Shared by default: GMP, MPFR and TBB stay private to libshapequery, so a consumer's
+# link line holds one library (and the wheel's copies of them are found by its RUNPATH).
+option(BUILD_SHARED_LIBS "Build libshapequery as a shared library" ON)
 option(SHAPEQUERY_NATIVE "Optimise for this machine's CPU (-march=native); off for portable builds" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -88,9 +91,12 @@ set_target_properties(shapequery PROPERTIES
   POSITION_INDEPENDENT_CODE ON
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON
-  VERSION ${PROJECT_VERSION}
-  SOVERSION ${PROJECT_VERSION_MAJOR}
   EXPORT_NAME shapequery)
+if(NOT SKBUILD)
+  # A wheel cannot hold symlinks: there the library is one file, libshapequery.so.
+  set_target_properties(shapequery PROPERTIES
+    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+endif()
 target_include_directories(shapequery PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/cpp/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
@@ -100,27 +106,26 @@ target_include_directories(shapequery PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
 target_link_libraries(shapequery PRIVATE $<BUILD_INTERFACE:CGAL::CGAL>)
 if(TBB_FOUND)
   target_compile_definitions(shapequery PRIVATE CGAL_LINKED_WITH_TBB NOMINMAX)
-  target_link_libraries(shapequery PRIVATE TBB::tbb TBB::tbbmalloc)
+  target_link_libraries(shapequery PRIVATE $<BUILD_INTERFACE:TBB::tbb> $<BUILD_INTERFACE:TBB::tbbmalloc>)
 else()
   message(STATUS "TBB not found (libtbb-dev): 3-D triangulations will be sequential")
 endif()
-if(TBB_FOUND AND NOT BUILD_SHARED_LIBS)
-  set(SHAPEQUERY_CONFIG_NEEDS_TBB ON)
-else()
-  set(SHAPEQUERY_CONFIG_NEEDS_TBB OFF)
-endif()
 if(NOT BUILD_SHARED_LIBS)
-  # A static shapequery hands CGAL's compiled dependencies (GMP, MPFR) on to
-  # its consumers' link line; their headers stay private.
+  # A static shapequery hands CGAL's compiled dependencies on to its consumers' link
+  # line, as targets that shapequeryConfig.cmake finds on the consumer's machine (no
+  # paths of the build machine are exported); their headers stay private.
   target_link_libraries(shapequery INTERFACE
-    "$<INSTALL_INTERFACE:${MPFR_LIBRARIES}>" "$<INSTALL_INTERFACE:${GMP_LIBRARIES}>"
+    "$<INSTALL_INTERFACE:shapequery::mpfr>" "$<INSTALL_INTERFACE:shapequery::gmp>"
     "$<INSTALL_INTERFACE:Threads::Threads>")
   if(TBB_FOUND)
-    # A static shapequery carries TBB's libraries to its consumers (the
-    # config file finds TBB for them).
     target_link_libraries(shapequery INTERFACE "$<INSTALL_INTERFACE:TBB::tbb>"
                                                "$<INSTALL_INTERFACE:TBB::tbbmalloc>")
   endif()
+  set(SHAPEQUERY_CONFIG_STATIC ON)
+  set(SHAPEQUERY_CONFIG_NEEDS_TBB ${TBB_FOUND})
+else()
+  set(SHAPEQUERY_CONFIG_STATIC OFF)
+  set(SHAPEQUERY_CONFIG_NEEDS_TBB OFF)
 endif()
 if(MSVC)
   target_compile_options(shapequery PRIVATE /W4)
@@ -205,6 +210,13 @@ if(SHAPEQUERY_BUILD_PYTHON)
     cpp/bindings/bind_union_distance.cpp
     cpp/bindings/bind_dual_shape.cpp)
   target_link_libraries(_core PRIVATE shapequery)
+  # The bindings are small and all parse pybind11 and numpy's headers, which cost more than
+  # their own code: compiled as a few unity batches they take a fraction of the time.
+  set_target_properties(_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  if(BUILD_SHARED_LIBS)
+    # _core sits in the package directory, libshapequery.so in its lib/.
+    set_target_properties(_core PROPERTIES INSTALL_RPATH "$ORIGIN/lib")
+  endif()
   target_compile_definitions(_core PRIVATE SHAPEQUERY_VERSION="${PROJECT_VERSION}")
     # Under scikit-build-core the install prefix is the package directory itself.
   set(SHAPEQUERY_PYTHON_INSTALL_DIR "." CACHE STRING "Where _core goes, relative to the prefix")

@@ -29,4 +29,8 @@ add_executable(shapequery_tests
   test_union_distance.cpp
   test_dual_shape.cpp)
 target_link_libraries(shapequery_tests PRIVATE shapequery::shapequery Catch2::Catch2)
+# Catch2 2.x is one large header that every test file parses: parse it once.
+target_precompile_headers(shapequery_tests PRIVATE <catch2/catch.hpp>)
+# main.cpp defines CATCH_CONFIG_MAIN before its include, so it compiles without the PCH.
+set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 catch_discover_tests(shapequery_tests)

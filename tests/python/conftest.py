@@ -1,15 +1,21 @@
-"""Shared fixtures of the mesh-query tests: seeded randomness, closed-form solids, data meshes.
+"""Shared fixtures of the tests: seeded randomness, closed-form solids, data meshes.
 
 The solids are built here from their coordinates (not from ``shapequery.primitives``)
-so that they are independent oracles. Data meshes come from ``/work/shared/data/meshes``
-(``DATA_DIR``) and are read by the small readers below (OFF, OBJ) or by trimesh (PLY,
-STL), never by ``shapequery.load``: the tests must not depend on the code under test to
-produce their input. Tests that need the data directory are skipped when it is absent.
+so that they are independent oracles. Data meshes are looked up by their name relative to
+the mesh folder (``"trimesh/torus.STL"``): first among the vendored meshes in
+``tests/data/meshes`` (see its MANIFEST.md), then in the outside data folder named by
+``SHAPEQUERY_TEST_DATA`` (default ``../shared/data/meshes`` beside the clone), which holds
+the meshes whose licence does not allow copying them here. A test whose mesh is in neither
+is skipped, and the run's summary counts those skips; on CI (``CI`` set) with the outside
+folder present, a missing mesh fails instead. The files are read by the small readers
+below (OFF, OBJ) or by trimesh (PLY, STL), never by ``shapequery.load``: the tests must not
+depend on the code under test to produce their input.
 """
 
 from __future__ import annotations
 
 import functools
+import os
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -41,7 +47,16 @@ def pytest_configure(config):
         "filterwarnings", "ignore:mypy_extensions.TypedDict is deprecated:DeprecationWarning"
     )
 
-DATA_DIR = Path(__file__).resolve().parents[3] / "shared" / "data" / "meshes"
+REPO_DIR = Path(__file__).resolve().parents[2]
+#: The meshes this repository carries (licences in its MANIFEST.md).
+VENDORED_DIR = REPO_DIR / "tests" / "data" / "meshes"
+#: The outside data: meshes that cannot be redistributed, one setting away.
+OUTSIDE_DIR = (
+    REPO_DIR / os.environ.get("SHAPEQUERY_TEST_DATA", str(REPO_DIR.parent / "shared" / "data" / "meshes"))
+).resolve()
+#: Every mesh folder that exists, vendored first.
+DATA_DIRS = [d for d in (VENDORED_DIR, OUTSIDE_DIR) if d.is_dir()]
+MISSING_DATA = "outside test data missing:"  # the skip reason the summary counts
 MAX_BYTES = 5 * 1024 * 1024  # larger data files are skipped to keep the suite fast
 
 # --------------------------------------------------------------------------------------
@@ -233,12 +248,39 @@ def _read_with_trimesh(path: Path) -> tuple[np.ndarray, np.ndarray]:
     return vertices, faces
 
 
+def find_data(name: str) -> Path | None:
+    """The data file ``name`` (relative to a mesh folder), vendored first; None if absent."""
+    for folder in DATA_DIRS:
+        if (folder / name).is_file():
+            return folder / name
+    return None
+
+
+def data_path(name: str) -> Path:
+    """The data file ``name``; skips the test when it is absent (fails on CI when the
+    outside folder exists, since then a missing file is a broken checkout)."""
+    path = find_data(name)
+    if path is not None:
+        return path
+    if os.environ.get("CI") and OUTSIDE_DIR.is_dir():
+        pytest.fail(f"{name} is in neither {VENDORED_DIR} nor {OUTSIDE_DIR}")
+    pytest.skip(f"{MISSING_DATA} {name} (set SHAPEQUERY_TEST_DATA; looked in {OUTSIDE_DIR})")
+
+
+def pytest_terminal_summary(terminalreporter):
+    reasons = [str(getattr(r, "longrepr", "")) for r in terminalreporter.stats.get("skipped", [])]
+    missing = sum(MISSING_DATA in reason for reason in reasons)
+    if missing:
+        terminalreporter.write_line(
+            f"{missing} tests skipped: their meshes are not redistributable and the outside "
+            f"test data ({OUTSIDE_DIR}) is absent; set SHAPEQUERY_TEST_DATA to run them."
+        )
+
+
 @functools.cache
 def load_data_mesh(name: str) -> DataMesh:
-    """The data file ``name`` (relative to DATA_DIR), read without shapequery; cached."""
-    path = DATA_DIR / name
-    if not path.is_file():
-        pytest.skip(f"data mesh {name} not found in {DATA_DIR}")
+    """The data file ``name`` (see data_path), read without shapequery; cached."""
+    path = data_path(name)
     if path.stat().st_size > MAX_BYTES:
         pytest.skip(f"{name} is larger than {MAX_BYTES} bytes")
     suffix = path.suffix.lower()
@@ -256,139 +298,22 @@ def load_data_mesh(name: str) -> DataMesh:
 
 
 def data_files() -> list[str]:
-    """Every mesh file of the data directory (relative names), point clouds excluded."""
-    if not DATA_DIR.is_dir():
-        return []
+    """Every mesh file of the mesh folders (relative names), point clouds excluded."""
     return sorted(
-        str(p.relative_to(DATA_DIR))
-        for p in DATA_DIR.rglob("*")
-        if p.suffix.lower() in (".off", ".obj", ".ply", ".stl")
-        and p.stat().st_size <= MAX_BYTES
-        and "milk" not in p.name
-        and "table_scene" not in p.name
+        {
+            p.relative_to(folder).as_posix()
+            for folder in DATA_DIRS
+            for p in folder.rglob("*")
+            if p.suffix.lower() in (".off", ".obj", ".ply", ".stl")
+            and p.stat().st_size <= MAX_BYTES
+            and "milk" not in p.name
+            and "table_scene" not in p.name
+        }
     )
-
-
-@pytest.fixture(scope="session")
-def data_dir() -> Path:
-    if not DATA_DIR.is_dir():
-        pytest.skip(f"data directory {DATA_DIR} not found")
-    return DATA_DIR
 
 
 # --------------------------------------------------------------------------------------
 # independent oracles shared by several test files
-
-
-def edge_face_counts(offsets: np.ndarray, indices: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Distinct undirected edges (sorted pairs) and how many face sides use each."""
-    offsets = np.asarray(offsets)
-    indices = np.asarray(indices)
-    sizes = np.diff(offsets)
-    face_of = np.repeat(np.arange(len(sizes)), sizes)
-    pos = np.arange(len(indices))
-    nxt = np.where(pos + 1 == offsets[face_of + 1], offsets[face_of], pos + 1)
-    lo = np.minimum(indices, indices[nxt])
-    hi = np.maximum(indices, indices[nxt])
-    n = int(indices.max(initial=0)) + 1
-    keys, counts = np.unique(lo * n + hi, return_counts=True)  # one int64 per edge: fast
-    return np.stack([keys // n, keys % n], axis=1).reshape(-1, 2), counts
-
-
-def euler_characteristic(offsets: np.ndarray, indices: np.ndarray) -> int:
-    """V - E + F on the polygons as given (referenced vertices only), by numpy."""
-    edges, _ = edge_face_counts(offsets, indices)
-    n_faces = len(offsets) - 1
-    return int(len(np.unique(indices)) - len(edges) + n_faces)
-
-
-def as_csr(vertices, faces) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """CSR arrays of an (m, k) array or a list of faces."""
-    faces = [list(map(int, f)) for f in faces]
-    sizes = [len(f) for f in faces]
-    offsets = np.concatenate([[0], np.cumsum(sizes)]).astype(np.int64)
-    indices = np.array([i for f in faces for i in f], dtype=np.int64)
-    return np.asarray(vertices, dtype=np.float64), offsets, indices
-
-
-def scatter_add(index: np.ndarray, values: np.ndarray, length: int) -> np.ndarray:
-    """out[i] = sum of values[j] with index[j] == i, for (k, 3) values (np.add.at, but fast)."""
-    return np.stack(
-        [np.bincount(index, weights=values[:, c], minlength=length) for c in range(3)], axis=1
-    )
-
-
-def reference_corner_angles(vertices, offsets, indices) -> np.ndarray:
-    """Interior angle of every corner (CSR order), by numpy, from the documented definition.
-
-    The angle between the edges to the next and the previous corner; in a face of more
-    than 3 corners a corner whose turn (next - here) x (prev - here) opposes the face's
-    Newell vector is reflex and gets 2*pi minus it; corners with a zero-length edge share
-    equally what the other corners leave of (k - 2) * pi.
-    """
-    vertices = np.asarray(vertices, dtype=np.float64)
-    offsets = np.asarray(offsets)
-    indices = np.asarray(indices)
-    if len(indices) == 0:
-        return np.zeros(0)
-    sizes = np.diff(offsets)
-    face_of = np.repeat(np.arange(len(sizes)), sizes)
-    pos = np.arange(len(indices))
-    first, last = offsets[face_of], offsets[face_of + 1] - 1
-    nxt = np.where(pos == last, first, pos + 1)
-    prv = np.where(pos == first, last, pos - 1)
-    p = vertices[indices]
-    a, b = p[nxt] - p, p[prv] - p
-    c = np.cross(a, b)
-    theta = np.arctan2(np.linalg.norm(c, axis=1), np.einsum("ij,ij->i", a, b))
-    rel = p - p[first]
-    newell = scatter_add(face_of, np.cross(rel, rel[nxt]), len(sizes))
-    reflex = (sizes[face_of] > 3) & (np.einsum("ij,ij->i", c, newell[face_of]) < 0)
-    theta = np.where(reflex, 2 * np.pi - theta, theta)
-    undefined = (np.einsum("ij,ij->i", a, a) == 0) | (np.einsum("ij,ij->i", b, b) == 0)
-    defined_sum = np.bincount(face_of, weights=np.where(undefined, 0, theta), minlength=len(sizes))
-    n_undefined = np.bincount(face_of, weights=undefined, minlength=len(sizes))
-    rest = (sizes - 2) * np.pi - defined_sum
-    share = np.where(rest > 0, rest / np.maximum(n_undefined, 1), 0.0)
-    return np.where(undefined, share[face_of], theta)
-
-
-def reference_deficits(vertices, offsets, indices, boundary: str = "gauss_bonnet") -> np.ndarray:
-    """Angle deficits from reference_corner_angles and the rule stated in the docs:
-    2*pi minus the angle sum at every referenced vertex ("ignore"), plus, for
-    "gauss_bonnet", (c - 2) * pi / 2 for every edge end at the vertex, c being the
-    number of faces of the edge."""
-    n = len(vertices)
-    indices = np.asarray(indices)
-    theta = reference_corner_angles(vertices, offsets, indices)
-    used = np.bincount(indices, minlength=n) > 0
-    deficit = 2 * np.pi * used - np.bincount(indices, weights=theta, minlength=n)
-    if boundary == "gauss_bonnet" and len(indices):
-        edges, counts = edge_face_counts(offsets, indices)
-        term = (counts - 2) * np.pi / 2
-        deficit += np.bincount(edges[:, 0], weights=term, minlength=n)
-        deficit += np.bincount(edges[:, 1], weights=term, minlength=n)
-    return deficit
-
-
-def newell_reference(points: np.ndarray) -> np.ndarray:
-    """Newell's normal by the textbook edge formula N_x = sum (y_i - y_j)(z_i + z_j), ...
-    (j = i + 1 cyclically): twice the vector area, written without the fan."""
-    p = np.asarray(points, dtype=np.float64)
-    q = np.roll(p, -1, axis=0)
-    return np.array(
-        [
-            np.sum((p[:, 1] - q[:, 1]) * (p[:, 2] + q[:, 2])),
-            np.sum((p[:, 2] - q[:, 2]) * (p[:, 0] + q[:, 0])),
-            np.sum((p[:, 0] - q[:, 0]) * (p[:, 1] + q[:, 1])),
-        ]
-    )
-
-
-def shoelace(xy: np.ndarray) -> float:
-    """Signed area of a planar polygon given by 2-D coordinates."""
-    x, y = np.asarray(xy, dtype=np.float64).T
-    return 0.5 * float(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
 
 
 def random_rotation(seed: int) -> np.ndarray:
@@ -431,136 +356,8 @@ def perturbed_icosphere(subdivisions: int = 2, noise: float = 0.05, seed: int = 
     return np.ascontiguousarray(v * r[:, None]), f
 
 
-def unit(x):
-    x = np.asarray(x, dtype=np.float64)
-    n = np.linalg.norm(x, axis=-1, keepdims=True)
-    return np.divide(x, n, out=np.zeros_like(x), where=n > 0)
-
-
-def reference_vertex_normals(vertices, offsets, indices, weighting):
-    """The documented definition in numpy: sum over corners of weight * unit face normal,
-    normalised; the face normal and area from the textbook Newell formula."""
-    sizes = np.diff(offsets)
-    face_of = np.repeat(np.arange(len(sizes)), sizes)
-    pos = np.arange(len(indices))
-    nxt = np.where(pos + 1 == offsets[face_of + 1], offsets[face_of], pos + 1)
-    p, q = vertices[indices], vertices[indices[nxt]]
-    newell = scatter_add(
-        face_of, np.cross(p, q), len(sizes)
-    )  # sum p_i x p_{i+1}: twice the vector area
-    area = np.linalg.norm(newell, axis=1) / 2
-    face_unit = unit(newell)
-    weight = {
-        "uniform": np.ones(len(indices)),
-        "area": area[face_of],
-        "area_per_vertex": (area / sizes)[face_of],
-        "angle": reference_corner_angles(vertices, offsets, indices),
-    }[weighting]
-    acc = scatter_add(indices, weight[:, None] * face_unit[face_of], len(vertices))
-    return unit(acc)
-
-
 # --------------------------------------------------------------------------------------
 # numpy / scipy oracles of the documented topology definitions
-
-
-def reference_topology(offsets, indices, n_vertices) -> dict:
-    from scipy.sparse import coo_matrix
-    from scipy.sparse.csgraph import connected_components
-
-    offsets, indices = np.asarray(offsets), np.asarray(indices)
-    sizes = np.diff(offsets)
-    m = len(sizes)
-    face_of = np.repeat(np.arange(m), sizes)
-    pos = np.arange(len(indices))
-    nxt = np.where(pos + 1 == offsets[face_of + 1], offsets[face_of], pos + 1)
-    a, b = indices, indices[nxt]
-    edges, counts = edge_face_counts(offsets, indices)
-    used = np.bincount(indices, minlength=n_vertices) > 0
-
-    def components(n, i, j):
-        g = coo_matrix((np.ones(len(i)), (i, j)), shape=(n, n))
-        return connected_components(g, directed=False)[1]
-
-    # vertex-connected components of faces: union the vertices of each face
-    vlabel = components(n_vertices, a, b)
-    face_label = vlabel[indices[offsets[:-1]]] if m else np.zeros(0, dtype=np.int64)
-    n_components = len(np.unique(vlabel[used]))
-    # edge-connected: faces sharing an undirected edge
-    n = max(n_vertices, 1)
-    _, edge_id = np.unique(np.minimum(a, b) * n + np.maximum(a, b), return_inverse=True)
-    edge_id = edge_id.reshape(-1)
-    if m:
-        # link every face side to the first face side of its edge
-        first_face = np.full(len(edges), -1)
-        first_face[edge_id[::-1]] = face_of[::-1]
-        elabel = components(m, face_of, first_face[edge_id])
-        n_edge_components = len(np.unique(elabel))
-    else:
-        n_edge_components = 0
-    boundary = edges[counts == 1]
-    on_boundary = np.zeros(n_vertices, dtype=bool)
-    on_boundary[boundary.ravel()] = True
-    blabel = (
-        components(n_vertices, boundary[:, 0], boundary[:, 1])
-        if len(boundary)
-        else np.arange(n_vertices)
-    )
-    n_loops = len(np.unique(blabel[on_boundary]))
-    # fans: at every vertex, the components of its link graph, whose nodes are the
-    # neighbours and whose edges are the corners (prev -- next); a node is (v, u) -> v*n + u
-    prv = indices[np.where(pos == offsets[face_of], offsets[face_of + 1] - 1, pos - 1)]
-    node_keys, node_id = np.unique(np.concatenate([a * n + prv, a * n + b]), return_inverse=True)
-    node_id = node_id.reshape(-1)
-    half = len(a)
-    if half:
-        flabel = components(len(node_keys), node_id[:half], node_id[half:])
-        centre = node_keys // n
-        fans = np.zeros(n_vertices, dtype=np.int64)
-        width = int(flabel.max()) + 1
-        pairs = np.unique(centre * width + flabel)  # distinct (vertex, fan) pairs
-        fans = np.bincount(pairs // width, minlength=n_vertices)
-    else:
-        fans = np.zeros(n_vertices, dtype=np.int64)
-    # orientation: a directed edge used twice
-    _, dcounts = np.unique(a * n + b, return_counts=True)
-    oriented = bool((dcounts <= 1).all())
-    return {
-        "vertices": int(used.sum()),
-        "edges": len(edges),
-        "faces": m,
-        "euler_characteristic": euler_characteristic(offsets, indices),
-        "components": n_components,
-        "edge_connected_components": n_edge_components,
-        "boundary_edges": int((counts == 1).sum()),
-        "boundary_loops": n_loops,
-        "non_manifold_edges": int((counts > 2).sum()),
-        "unreferenced_vertices": int((~used).sum()),
-        "is_closed": bool(m > 0 and (counts == 2).all()),
-        "is_edge_manifold": bool((counts <= 2).all()),
-        "is_oriented": oriented,
-        "non_manifold_vertices": int((fans > 1).sum()),
-        "is_vertex_manifold": bool((fans <= 1).all()),
-        "_face_label": face_label,
-        "_vertex_label": vlabel,
-        "_boundary_label": blabel,
-        "_on_boundary": on_boundary,
-    }
-
-
-def reference_genus(offsets, indices, n_vertices, ref) -> int:
-    """Sum over components of (2 - chi_c - b_c) / 2."""
-    total = 0
-    for c in np.unique(ref["_face_label"]):
-        faces = np.flatnonzero(ref["_face_label"] == c)
-        sub = [indices[offsets[f] : offsets[f + 1]] for f in faces]
-        sub_offsets = np.concatenate([[0], np.cumsum([len(s) for s in sub])])
-        chi = euler_characteristic(sub_offsets, np.concatenate(sub))
-        verts = np.unique(np.concatenate(sub))
-        loops = len(np.unique(ref["_boundary_label"][verts[ref["_on_boundary"][verts]]]))
-        total += 2 - chi - loops
-    assert total % 2 == 0
-    return total // 2
 
 
 # Every query as a function of the mesh only (options at their defaults and beyond),

@@ -9,19 +9,10 @@ import re
 import numpy as np
 import pytest
 import shapequery as sq
-from conftest import (
-    cube_quads,
-    data_files,
-    edge_face_counts,
-    euler_characteristic,
-    load_data_mesh,
-    perturbed_icosphere,
-    random_rotation,
-    reference_corner_angles,
-    reference_deficits,
-)
+from conftest import cube_quads, data_files, load_data_mesh, perturbed_icosphere, random_rotation
 from hypothesis import given
 from hypothesis import strategies as st
+from oracles import edge_face_counts, euler_characteristic, reference_corner_angles, reference_deficits
 
 RULES = ["gauss_bonnet", "ignore"]
 TRIANGLE_FILES = [
@@ -177,7 +168,6 @@ def test_ignore_rule_matches_trimesh_and_libigl(name):
     np.testing.assert_allclose(got[ok], tm.vertex_defects[ok], atol=1e-10)
     np.testing.assert_allclose(got[ok], igl.gaussian_curvature(v, f)[ok], atol=1e-10)
     np.testing.assert_array_equal(got[~used], 0.0)
-    np.testing.assert_allclose(tm.vertex_defects[~used], 2 * np.pi)
 
 
 # --------------------------------------------------------------------------------------

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import shapequery as sq
 from conftest import random_rotation
-from test_minimal_enclosing_ball import brute_force
+from oracles import brute_force
 
 
 def test_given_axis_is_exact(fresh_rng):

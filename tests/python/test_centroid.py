@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 import shapequery as sq
 from conftest import cube_quads, load_data_mesh, perturbed_icosphere
-from test_mass_properties import fan_triangles, polyhedral_torus, prism_cylinder, tet_oracle
+from oracles import fan_triangles, polyhedral_torus, prism_cylinder, tet_oracle
 
 
 def surface_centroid(vertices, faces):

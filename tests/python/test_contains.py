@@ -10,32 +10,7 @@ import numpy as np
 import pytest
 import shapequery as sq
 from conftest import cube_quads, cube_triangles, load_data_mesh, perturbed_icosphere
-from test_mass_properties import fan_triangles, polyhedral_torus, prism_cylinder
-
-
-def brute_force_parity(vertices, triangles, points, seed=0):
-    """Crossings of a random ray per point with every triangle (Moller-Trumbore), odd =
-    inside. A random direction meets no edge or vertex with probability 1."""
-    rng = np.random.default_rng(seed)
-    v = np.asarray(vertices, dtype=np.float64)
-    a, b, c = (v[triangles[:, i]] for i in range(3))
-    e1, e2 = b - a, c - a
-    inside = np.zeros(len(points), dtype=bool)
-    for i, p in enumerate(np.asarray(points, dtype=np.float64)):
-        d = rng.normal(size=3)
-        d /= np.linalg.norm(d)
-        h = np.cross(d, e2)
-        det = np.einsum("ij,ij->i", e1, h)
-        ok = np.abs(det) > 1e-300
-        inv = np.where(ok, 1 / np.where(ok, det, 1), 0)
-        s = p - a
-        u = inv * np.einsum("ij,ij->i", s, h)
-        q = np.cross(s, e1)
-        w = inv * (q @ d)
-        t = inv * np.einsum("ij,ij->i", e2, q)
-        hits = ok & (u > 0) & (w > 0) & (u + w < 1) & (t > 0)
-        inside[i] = hits.sum() % 2 == 1
-    return inside
+from oracles import brute_force_parity, fan_triangles, polyhedral_torus, prism_cylinder
 
 
 def _points_in_box(vertices, n, rng, pad=0.1):
@@ -118,9 +93,8 @@ def test_against_trimesh_contains(name, fresh_rng):
     ours = sq.contains(data.mesh(), points)
     theirs = tm.contains(points)
     # trimesh's ray test (rtree/embree, float tolerances) is right almost everywhere; where it
-    # disagrees, the brute-force parity in exact-ish numpy arbitrates
+    # disagrees, however often, the brute-force parity arbitrates: ours must equal it there
     differ = np.flatnonzero(ours != theirs)
-    assert len(differ) <= 3, len(differ)
     if len(differ):
         np.testing.assert_array_equal(
             ours[differ], brute_force_parity(data.vertices, data.triangles, points[differ])

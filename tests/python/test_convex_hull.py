@@ -5,12 +5,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import shapequery as sq
-from conftest import DATA_DIR, edge_face_counts, euler_characteristic, load_data_mesh, random_rotation
+from conftest import data_path, load_data_mesh, random_rotation
 from hypothesis import given
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
+from oracles import Peer, edge_face_counts, euler_characteristic
 
-scipy_spatial = pytest.importorskip("scipy.spatial")
+scipy_spatial = Peer("scipy.spatial")  # only the tests that compare with scipy need it
 
 CUBE = np.array([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)], dtype=np.float64)
 
@@ -186,10 +187,7 @@ def test_real_meshes(name, fresh_rng):
     # real scans and CAD parts: float32 grids, many exactly coplanar and collinear
     # points (CGAL 5.5's indexed convex_hull_3 overload fails on such input)
     if name.endswith(".xyz"):  # photogrammetry points in UTM coordinates (~6e5, 5.6e6)
-        path = DATA_DIR / name
-        if not path.is_file():
-            pytest.skip(f"{path} not found")
-        points = np.ascontiguousarray(np.loadtxt(path)[:, :3])
+        points = np.ascontiguousarray(np.loadtxt(data_path(name))[:, :3])
     else:
         points = load_data_mesh(name).vertices
     hull = sq.convex_hull(points)

@@ -14,18 +14,9 @@ import pytest
 import shapequery as sq
 from hypothesis import given
 from hypothesis import strategies as st
+from oracles import Peer, check_valid, simplex_set, volumes
 
-scipy_spatial = pytest.importorskip("scipy.spatial")
-
-
-def simplex_set(simplices: np.ndarray) -> set[tuple[int, ...]]:
-    return {tuple(sorted(map(int, s))) for s in simplices}
-
-
-def volumes(points: np.ndarray, simplices: np.ndarray) -> np.ndarray:
-    """Signed volumes (areas) times d!: det of the edge vectors from the first vertex."""
-    p = points[simplices]
-    return np.linalg.det(p[:, 1:] - p[:, :1])
+scipy_spatial = Peer("scipy.spatial")  # only the tests that compare with scipy need it
 
 
 def insphere_margin(points: np.ndarray, simplices: np.ndarray) -> np.ndarray:
@@ -75,35 +66,6 @@ def edges_of(simplices: np.ndarray) -> np.ndarray:
 def faces_of(simplices: np.ndarray) -> np.ndarray:
     tris = np.concatenate([simplices[:, list(c)] for c in combinations(range(4), 3)])
     return np.unique(np.sort(tris, axis=1), axis=0)
-
-
-def check_valid(t: sq.Triangulation) -> None:
-    """Invariants of any triangulation record: orientation, neighbour symmetry, hull."""
-    p, s, nb = t.points, t.simplices, t.neighbors
-    k = t.dim + 1
-    assert s.dtype == nb.dtype == np.int64 and s.flags.c_contiguous
-    assert np.all(volumes(p, s) > 0)
-    for i in range(k):
-        other = nb[:, i]
-        inner = other >= 0
-        # the neighbour across facet i shares exactly the facet's vertices
-        facet = np.sort(np.delete(s, i, axis=1), axis=1)[inner]
-        back = nb[other[inner]]
-        assert np.all(np.any(back == np.flatnonzero(inner)[:, None], axis=1))
-        theirs = s[other[inner]]
-        shared = (theirs[:, :, None] == facet[:, None, :]).any(axis=1).sum(axis=1)
-        assert np.all(shared == t.dim)
-    # hull facets = the facets with no neighbour, oriented outward
-    n_open = int(np.sum(nb < 0))
-    assert len(t.hull_facets) == n_open
-    centre = p[t.vertex_map >= 0].mean(axis=0)
-    h = p[t.hull_facets]
-    if t.dim == 2:
-        e = h[:, 1] - h[:, 0]
-        outward = np.stack([e[:, 1], -e[:, 0]], axis=1)
-    else:
-        outward = np.cross(h[:, 1] - h[:, 0], h[:, 2] - h[:, 0])
-    assert np.all(np.einsum("ij,ij->i", outward, h.mean(axis=1) - centre) > 0)
 
 
 @pytest.mark.parametrize("dim", [2, 3])

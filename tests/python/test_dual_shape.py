@@ -8,6 +8,7 @@ import itertools
 import numpy as np
 import pytest
 import shapequery as sq
+from oracles import inner_polar_balls
 
 
 def brute_force_dual_complex(c: np.ndarray, r: np.ndarray) -> set[tuple[int, ...]]:
@@ -140,27 +141,6 @@ def test_degenerate_and_bad_input():
         sq.dual_shape(flat, np.ones(5))
     with pytest.raises(sq.InvalidInputError, match=r"^radii\[0\] must be finite and >= 0"):
         sq.dual_shape(np.random.default_rng(0).random((10, 3)), -np.ones(10))
-
-
-def inner_polar_balls(p: np.ndarray, normals: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Inner poles from scipy's Voronoi diagram: per sample, the farthest vertex of its
-    cell on the inner side of the (known) outward normal; radius = distance to it."""
-    from scipy.spatial import Voronoi
-
-    vor = Voronoi(p)
-    best: dict[int, float] = {}
-    for s, region in enumerate(vor.point_region):
-        vs = [v for v in vor.regions[region] if v >= 0]
-        if not vs:
-            continue
-        d = vor.vertices[vs] - p[s]
-        dist = np.linalg.norm(d, axis=1)
-        dist[d @ normals[s] >= 0] = -1
-        k = int(np.argmax(dist))
-        if dist[k] > 0:
-            best[vs[k]] = float(dist[k])
-    idx = np.array(sorted(best))
-    return vor.vertices[idx], np.array([best[i] for i in idx])
 
 
 @pytest.mark.parametrize("shape, chi", [("torus", 0), ("sphere", 1)])

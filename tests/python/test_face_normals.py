@@ -6,22 +6,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import shapequery as sq
-from conftest import (
-    CUBE_QUAD_NORMALS,
-    cube_quads,
-    cube_triangles,
-    icosahedron,
-    load_data_mesh,
-    newell_reference,
-    octahedron,
-    perturbed_icosphere,
-    random_rotation,
-    scatter_add,
-    shoelace,
-    tetrahedron,
-)
+from conftest import CUBE_QUAD_NORMALS, cube_quads, cube_triangles, icosahedron, load_data_mesh, octahedron, perturbed_icosphere, random_rotation, tetrahedron
 from hypothesis import given
 from hypothesis import strategies as st
+from oracles import newell_reference, scatter_add, shoelace
 
 TRIANGLE_FILES = [
     "libigl/bunny.off",

@@ -8,18 +8,10 @@ import re
 import numpy as np
 import pytest
 import shapequery as sq
-from conftest import (
-    cube_quads,
-    cube_triangles,
-    data_files,
-    load_data_mesh,
-    perturbed_icosphere,
-    random_rotation,
-    shoelace,
-    tetrahedron,
-)
+from conftest import cube_quads, cube_triangles, data_files, load_data_mesh, perturbed_icosphere, random_rotation, tetrahedron
 from hypothesis import given
 from hypothesis import strategies as st
+from oracles import shoelace
 
 AREAS = ["voronoi", "barycentric"]
 TRIANGLE_FILES = [

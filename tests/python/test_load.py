@@ -24,7 +24,7 @@ import pytest
 import shapequery as sq
 from shapequery import InvalidInputError
 
-DATA = Path(__file__).resolve().parents[3] / "shared" / "data" / "meshes"
+from conftest import DATA_DIRS, OUTSIDE_DIR, VENDORED_DIR, data_path
 
 # From MANIFEST.md (checked against it by test_expected_matches_manifest):
 # file -> (V, F, face-size histogram). STL: V after merging equal positions.
@@ -66,11 +66,16 @@ TEXT_FILES = [f for f in EXPECTED if f.lower().endswith((".obj", ".off"))]
 STL_FILES = [f for f in EXPECTED if f.lower().endswith(".stl")]
 
 
+class MeshFolders:
+    """``mesh_dir / name``: the vendored or else the outside copy of a data file."""
+
+    def __truediv__(self, name: str) -> Path:
+        return data_path(name)
+
+
 @pytest.fixture(scope="session")
-def mesh_dir() -> Path:
-    if not (DATA / "MANIFEST.md").is_file():
-        pytest.skip(f"shared test meshes not found at {DATA}")
-    return DATA
+def mesh_dir() -> MeshFolders:
+    return MeshFolders()
 
 
 @pytest.fixture(scope="session")
@@ -159,10 +164,10 @@ def quiet_trimesh(path: Path, **kwargs):
 # ---------------------------------------------------------------- the shared meshes
 
 
-def test_expected_matches_manifest(mesh_dir):
-    """The table above is MANIFEST.md's, and covers every mesh file in the folder."""
+def manifest_counts(folder: Path) -> dict:
+    """file -> (V, F, face-size histogram) from the table of ``folder``'s MANIFEST.md."""
     found = {}
-    for line in (mesh_dir / "MANIFEST.md").read_text().splitlines():
+    for line in (folder / "MANIFEST.md").read_text().splitlines():
         cells = [c.strip() for c in line.split("|")]
         if len(cells) < 8 or not cells[1].lower().endswith(MESH_SUFFIXES):
             continue
@@ -173,13 +178,27 @@ def test_expected_matches_manifest(mesh_dir):
         n_faces, sizes = re.fullmatch(r"(\d+) \(([\d:,]+)\)", cells[6]).groups()
         hist = {int(k): int(v) for k, v in (kv.split(":") for kv in sizes.split(","))}
         found[cells[1]] = (n_vertices, int(n_faces), hist)
-    assert found == {**EXPECTED, **LARGE}
+    return found
+
+
+@pytest.mark.parametrize("folder", DATA_DIRS, ids=lambda d: d.parent.parent.name)
+def test_expected_matches_manifest(folder):
+    """The table above is each MANIFEST.md's, and each covers every mesh file in its folder;
+    the vendored copies are the outside files byte for byte."""
+    found = manifest_counts(folder)
+    expected = {**EXPECTED, **LARGE}
+    assert {name: expected.get(name) for name in found} == found
+    if folder == OUTSIDE_DIR:
+        assert found == expected
     on_disk = {
-        p.relative_to(mesh_dir).as_posix()
-        for p in mesh_dir.rglob("*")
+        p.relative_to(folder).as_posix()
+        for p in folder.rglob("*")
         if p.suffix.lower() in MESH_SUFFIXES
     }
     assert on_disk == set(found)
+    if folder == VENDORED_DIR and OUTSIDE_DIR.is_dir():
+        for name in found:
+            assert (folder / name).read_bytes() == (OUTSIDE_DIR / name).read_bytes(), name
 
 
 @pytest.mark.parametrize("name", sorted(EXPECTED))

@@ -20,54 +20,13 @@ from conftest import (
 )
 from hypothesis import given
 from hypothesis import strategies as st
+from oracles import fan_triangles, polyhedral_torus, prism_cylinder, tet_oracle
 
 # --------------------------------------------------------------------------------------
 # independent oracle: signed tetrahedra (apex, a, b, c) with the closed-form integrals
 #   integral of 1 = det / 6, integral of r = V * (sum of corners) / 4,
 #   integral of r_i r_j = V / 20 * (sum_k p_ki p_kj + S_i S_j), S = sum of corners
 # (e.g. Tonon 2004), nothing of Mirtich's projections or Green's theorem.
-
-
-def fan_triangles(vertices, faces):
-    """Triangles and vertices of a polygon mesh: a triangle stays; a k-gon (k > 3) becomes
-    the fan of k triangles about its vertex centroid (the documented rule)."""
-    v = [np.asarray(vertices, dtype=np.float64)]
-    tris = []
-    n = len(v[0])
-    for face in faces:
-        face = list(face)
-        if len(face) == 3:
-            tris.append(face)
-            continue
-        c = v[0][face].mean(axis=0)
-        v.append(c[None])
-        centre = n
-        n += 1
-        tris += [[centre, face[i], face[(i + 1) % len(face)]] for i in range(len(face))]
-    return np.concatenate(v), np.array(tris, dtype=np.int64).reshape(-1, 3)
-
-
-def tet_oracle(vertices, triangles, density=1.0, apex=None):
-    """(volume, center of mass, inertia about it, area) by tetrahedra from `apex`."""
-    v = np.asarray(vertices, dtype=np.float64)
-    apex = v[triangles[:, 0]].mean(axis=0) if apex is None else np.asarray(apex)
-    p = v[triangles] - apex  # (m, 3 corners, 3)
-    vol = np.linalg.det(p) / 6
-    s = p.sum(axis=1)
-    first = (vol[:, None] * s / 4).sum(axis=0)
-    second = (
-        vol[:, None, None]
-        / 20
-        * (np.einsum("mki,mkj->mij", p, p) + np.einsum("mi,mj->mij", s, s))
-    ).sum(axis=0)
-    V = vol.sum()
-    sign = np.sign(V)
-    V, first, second = sign * V, sign * first, sign * second
-    d = first / V
-    S = second - V * np.outer(d, d)
-    inertia = density * (np.trace(S) * np.eye(3) - S)
-    area = 0.5 * np.linalg.norm(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), axis=1).sum()
-    return V, apex + d, inertia, area
 
 
 def assert_matches_oracle(props, oracle, rtol=1e-10):
@@ -78,30 +37,6 @@ def assert_matches_oracle(props, oracle, rtol=1e-10):
     extent = V ** (1 / 3)
     np.testing.assert_allclose(props.center_of_mass, com, rtol=0, atol=rtol * extent + 1e-300)
     np.testing.assert_allclose(props.inertia, inertia, rtol=0, atol=rtol * scale)
-
-
-def polyhedral_torus(R=2.0, r=0.7, n=20, k=11):
-    """A torus of planar trapezoid quads (built here, not by shapequery.primitives)."""
-    u = 2 * np.pi * np.arange(n) / n
-    w = 2 * np.pi * np.arange(k) / k
-    uu, ww = np.meshgrid(u, w, indexing="ij")
-    ring = R + r * np.cos(ww)
-    v = np.stack([ring * np.cos(uu), ring * np.sin(uu), r * np.sin(ww)], -1).reshape(-1, 3)
-    i, j = np.meshgrid(np.arange(n), np.arange(k), indexing="ij")
-    at = lambda a, b: (a * k + b).reshape(-1)  # noqa: E731
-    quads = np.stack([at(i, j), at((i + 1) % n, j), at((i + 1) % n, (j + 1) % k), at(i, (j + 1) % k)], 1)
-    return v, quads
-
-
-def prism_cylinder(r=1.5, h=2.0, n=17):
-    """A regular n-gon prism: n planar quads and two planar n-gon caps (polygons)."""
-    t = 2 * np.pi * np.arange(n) / n
-    ring = np.stack([r * np.cos(t), r * np.sin(t)], 1)
-    v = np.concatenate([np.c_[ring, np.zeros(n)], np.c_[ring, np.full(n, h)]])
-    sides = [[i, (i + 1) % n, n + (i + 1) % n, n + i] for i in range(n)]
-    bottom = list(range(n))[::-1]
-    top = list(range(n, 2 * n))
-    return v, sides + [bottom, top]
 
 
 # --------------------------------------------------------------------------------------
@@ -564,11 +499,11 @@ def test_report_section():
     numbers that agree with the tetrahedral oracle; an open mesh says it is no solid."""
     import re
 
-    from conftest import DATA_DIR
-    from test_report import _run
+    from conftest import data_path
+    from oracles import run_cli
 
     data = load_data_mesh("libigl/bunny.off")
-    out = _run("report", str(DATA_DIR / "libigl/bunny.off"))
+    out = run_cli("report", str(data_path("libigl/bunny.off")))
     assert out.returncode == 0, out.stderr
     V, com, _, _ = tet_oracle(data.vertices, data.triangles)
     volume = float(re.search(r"Mass properties.*\n  volume\s+(\S+)", out.stdout).group(1))
@@ -578,7 +513,7 @@ def test_report_section():
     for label in ("vertices (method 1)", "surface (method 2)", "bounding-box centre",
                   "Monte Carlo (method 3a)"):
         assert label in out.stdout
-    scan = _run("report", str(DATA_DIR / "common3d/stanford-bunny.obj"))
+    scan = run_cli("report", str(data_path("common3d/stanford-bunny.obj")))
     assert scan.returncode == 0, scan.stderr
     assert "boundary edges" in scan.stdout and "NOT a solid's values" in scan.stdout
 

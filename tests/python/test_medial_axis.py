@@ -99,8 +99,9 @@ def test_timings(sphere) -> None:
     assert all(t >= 0 for t in sphere.timings.values())
 
 
-def test_mesh_labels_agree_with_the_power_crust() -> None:
-    data = load_data_mesh("libigl/bunny.off")
+@pytest.mark.parametrize("name", ["libigl/bunny.off", "trimesh/torus.STL"])
+def test_mesh_labels_agree_with_the_power_crust(name: str) -> None:
+    data = load_data_mesh(name)
     mesh = data.mesh()
     points = sq.sample_surface(mesh, 5000, seed=1).points
     by_mesh = sq.medial_axis(points, mesh=mesh)

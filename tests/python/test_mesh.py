@@ -6,8 +6,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import shapequery as sq
-from conftest import POLYGON_QUERIES, QUERIES, as_csr, cube_quads, cube_triangles, tetrahedron
+from conftest import POLYGON_QUERIES, QUERIES, cube_quads, cube_triangles, tetrahedron
 from shapequery import _validate
+from oracles import as_csr
 
 
 def _mixed_mesh():

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import itertools
 
 import numpy as np
 import pytest
@@ -11,49 +10,7 @@ from conftest import random_rotation
 from hypothesis import given
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
-
-
-def circumball(p: np.ndarray):
-    """Smallest ball with all of p on its boundary (in p's affine hull), or None."""
-    v = p[1:] - p[0]
-    if len(v) == 0:
-        return p[0], 0.0
-    a = 2 * v @ v.T
-    if abs(np.linalg.det(a)) < 1e-12 * max(1.0, np.abs(a).max()) ** len(v):
-        return None
-    c = p[0] + np.linalg.solve(a, (v * v).sum(1)) @ v
-    return c, float(np.linalg.norm(p - c, axis=1).max())
-
-
-def brute_force(points: np.ndarray) -> float:
-    """Smallest enclosing radius over all support sets of 1 to d + 1 points."""
-    d = points.shape[1]
-    best = np.inf
-    for k in range(1, d + 2):
-        for subset in itertools.combinations(range(len(points)), k):
-            ball = circumball(points[list(subset)])
-            if ball is None:
-                continue
-            c, r = ball
-            if r < best and np.linalg.norm(points - c, axis=1).max() <= r * (1 + 1e-10) + 1e-14:
-                best = r
-    return best
-
-
-def assert_optimal(points: np.ndarray, ball) -> None:
-    """Inside within 1e-12 relative, 1 to d + 1 support points on the boundary, and the
-    centre in the convex hull of the support (the optimality condition)."""
-    d = np.linalg.norm(points - ball.center, axis=1)
-    assert d.max() <= ball.radius * (1 + 1e-12) + 1e-300
-    s = points[ball.support]
-    assert 1 <= len(s) <= points.shape[1] + 1
-    assert np.allclose(np.linalg.norm(s - ball.center, axis=1), ball.radius, rtol=1e-9, atol=1e-12)
-    if len(s) > 1:
-        # barycentric coordinates of the centre in the support simplex: all >= 0
-        lam, *_ = np.linalg.lstsq(np.vstack([(s - s[0]).T, np.ones(len(s))]),
-                                  np.r_[ball.center - s[0], 1], rcond=None)
-        assert lam.min() >= -1e-8
-        assert np.allclose(lam @ s, ball.center, atol=1e-9 * max(1.0, ball.radius))
+from oracles import assert_optimal, brute_force
 
 
 def test_the_set_a_miniball_gets_wrong():
@@ -75,7 +32,7 @@ def test_regular_simplex_gives_its_circumsphere():
 
 
 def test_three_points_in_3d_right_triangle():
-    # trimesh.nsphere.minimum_nsphere raises here
+    # trimesh.nsphere.minimum_nsphere raised here in an earlier release (5.2.5 gives 2.5)
     p = np.array([[0, 0, 0], [3, 0, 0], [0, 4, 0]], dtype=np.float64) @ random_rotation(5).T
     ball = sq.minimal_enclosing_ball(p)
     assert ball.radius == pytest.approx(2.5, rel=1e-14)
@@ -101,16 +58,17 @@ def test_brute_force_and_trimesh_on_20_points(seed):
     assert ball.radius <= radius * (1 + 1e-12)
 
 
-def test_trimesh_is_not_minimal_on_most_clouds():
+def test_never_larger_than_trimesh_and_optimal_on_30_point_clouds():
+    # Our guarantee, whatever trimesh's answer: the optimality certificate holds and the
+    # ball is never larger than trimesh's (trimesh's own answer has varied across releases;
+    # benchmarks/README.md records what was measured).
     trimesh = pytest.importorskip("trimesh")
-    bigger = 0
     for seed in range(20):
         points = np.random.default_rng(100 + seed).random((30, 3))
+        ball = sq.minimal_enclosing_ball(points)
+        assert_optimal(points, ball)
         _, radius = trimesh.nsphere.minimum_nsphere(points)
-        ours = sq.minimal_enclosing_ball(points).radius
-        assert ours <= radius * (1 + 1e-12)
-        bigger += radius > ours * (1 + 1e-9)
-    assert bigger >= 5  # the known failure: trimesh checks only furthest-site Voronoi vertices
+        assert ball.radius <= radius * (1 + 1e-12)
 
 
 @pytest.mark.parametrize("n", [5000, 200000])

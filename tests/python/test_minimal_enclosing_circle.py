@@ -8,7 +8,7 @@ import shapequery as sq
 from hypothesis import given
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
-from test_minimal_enclosing_ball import assert_optimal, brute_force
+from oracles import assert_optimal, brute_force
 
 
 def test_right_triangle_hypotenuse_is_a_diameter():

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import shapequery as sq
-from conftest import DATA_DIR, load_data_mesh, random_rotation
+from conftest import load_data_mesh, random_rotation
 from hypothesis import given
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
@@ -103,9 +103,6 @@ REAL = ["libigl/fandisk.off", "trimesh/box.STL", "trimesh/1002_tray_bottom.STL",
 
 @pytest.mark.parametrize("name", REAL)
 def test_real_meshes_never_bigger_than_peers(name):
-    path = DATA_DIR / name
-    if not path.is_file():
-        pytest.skip(f"{path} not found")
     check_order(load_data_mesh(name).vertices)
 
 

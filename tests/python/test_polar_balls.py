@@ -8,8 +8,9 @@ import numpy as np
 import pytest
 import shapequery as sq
 from conftest import load_data_mesh
+from oracles import Peer
 
-trimesh = pytest.importorskip("trimesh")
+trimesh = Peer("trimesh")  # samples the meshes; the other tests run without it
 
 #: closed, smooth data meshes (sharp CAD features such as fandisk's break the
 #: sampling conditions near the edges)

@@ -16,7 +16,7 @@ import dataclasses
 import numpy as np
 import pytest
 import shapequery as sq
-from conftest import DATA_DIR
+from conftest import data_path
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -62,10 +62,7 @@ def mesh_samples(vertices: np.ndarray, triangles: np.ndarray, n: int, seed: int 
 
 
 def load_mesh(name: str) -> sq.Mesh:
-    path = DATA_DIR / name
-    if not path.exists():
-        pytest.skip(f"{path} not found")
-    return sq.load(path)
+    return sq.load(data_path(name))
 
 
 def triangles_of(mesh: sq.Mesh) -> np.ndarray:

@@ -9,7 +9,7 @@ import pytest
 import shapequery as sq
 from hypothesis import given
 from hypothesis import strategies as st
-from test_voronoi import check_closed_cells
+from oracles import check_closed_cells
 
 
 @pytest.mark.parametrize("dim", [2, 3])

@@ -8,9 +8,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import shapequery as sq
-from test_delaunay import check_valid, simplex_set
+from oracles import Peer, check_valid, simplex_set
 
-scipy_spatial = pytest.importorskip("scipy.spatial")
+scipy_spatial = Peer("scipy.spatial")  # only the tests that compare with scipy need it
 
 
 def orthosphere_margin(points, weights, simplices, alive):

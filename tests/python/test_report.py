@@ -3,30 +3,14 @@ section, with numbers that agree with an independent count."""
 
 from __future__ import annotations
 
-import os
 import re
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 import shapequery as sq
-from conftest import DATA_DIR, euler_characteristic, load_data_mesh
-
-
-def _run(*args: str) -> subprocess.CompletedProcess:
-    # the child must import the same shapequery as this process
-    env = dict(os.environ)
-    package_parent = str(Path(sq.__file__).resolve().parents[1])
-    env["PYTHONPATH"] = os.pathsep.join([package_parent, env.get("PYTHONPATH", "")])
-    return subprocess.run(
-        [sys.executable, "-m", "shapequery", *args],
-        capture_output=True,
-        text=True,
-        env=env,
-        timeout=120,
-    )
+from conftest import data_path, load_data_mesh
+from oracles import euler_characteristic, run_cli
 
 
 def _descartes(stdout: str) -> tuple[float, float]:
@@ -38,7 +22,7 @@ def _descartes(stdout: str) -> tuple[float, float]:
 
 
 def test_report_on_the_demo_shape():
-    result = _run("report")
+    result = run_cli("report")
     assert result.returncode == 0, result.stderr
     assert result.stdout.startswith("shapequery report: demo torus")
     target, error = _descartes(result.stdout)
@@ -67,7 +51,7 @@ def tiny_off(tmp_path) -> Path:
 
 def test_report_on_a_small_file(tiny_off):
     _loadable(tiny_off)
-    result = _run("report", str(tiny_off))
+    result = run_cli("report", str(tiny_off))
     assert result.returncode == 0, result.stderr
     target, error = _descartes(result.stdout)
     assert target == pytest.approx(4 * np.pi) and abs(error) < 1e-12
@@ -78,11 +62,9 @@ def test_report_on_a_small_file(tiny_off):
     "name", ["trimesh/shared.STL", "libigl/halftunnel.off", "cgal/fused_vertices.off"]
 )
 def test_report_on_a_data_mesh(name):
-    path = DATA_DIR / name
-    if not path.is_file():
-        pytest.skip(f"{path} not found")
+    path = data_path(name)
     _loadable(path)
-    result = _run("report", str(path))
+    result = run_cli("report", str(path))
     assert result.returncode == 0, result.stderr
     d = load_data_mesh(name)
     chi = euler_characteristic(d.offsets, d.indices)
@@ -94,21 +76,21 @@ def test_report_on_a_data_mesh(name):
 
 def test_report_on_a_missing_file(tmp_path, tiny_off):
     _loadable(tiny_off)
-    result = _run("report", str(tmp_path / "no-such-mesh.off"))
+    result = run_cli("report", str(tmp_path / "no-such-mesh.off"))
     assert result.returncode == 2
     assert "shapequery report:" in result.stderr and "no-such-mesh.off" in result.stderr
     assert result.stdout == ""
 
 
 def test_version():
-    result = _run("--version")
+    result = run_cli("--version")
     assert result.returncode == 0
     assert result.stdout.strip() == sq.__version__
 
 
 def test_report_bounding_volumes_of_the_tetrahedron(tiny_off):
     _loadable(tiny_off)
-    result = _run("report", str(tiny_off))
+    result = run_cli("report", str(tiny_off))
     assert result.returncode == 0, result.stderr
     out = result.stdout
     assert "convex hull        4 vertices, 4 triangles, volume 2.666666667" in out
@@ -133,7 +115,7 @@ def test_report_delaunay_and_voronoi_sections(tmp_path):
         + "".join(f"3 {a} {b} {c}\n" for a, b, c in faces)
     )
     _loadable(path)
-    result = _run("report", str(path))
+    result = run_cli("report", str(path))
     assert result.returncode == 0, result.stderr
     out = result.stdout
     ref = spatial.Delaunay(v[:60])
@@ -153,7 +135,7 @@ def test_report_on_planar_vertices(tmp_path):
     path = tmp_path / "square.off"
     path.write_text("OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n")
     _loadable(path)
-    result = _run("report", str(path))
+    result = run_cli("report", str(path))
     assert result.returncode == 0, result.stderr
     assert "Delaunay tetrahedralization of the vertices\n  not defined:" in result.stdout
     assert "coplanar" in result.stdout

@@ -10,15 +10,8 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 import pytest
 import shapequery as sq
-from conftest import (
-    POLYGON_QUERIES,
-    QUERIES,
-    load_data_mesh,
-    reference_deficits,
-    reference_topology,
-    reference_vertex_normals,
-    subdivide,
-)
+from conftest import POLYGON_QUERIES, QUERIES, load_data_mesh, subdivide
+from oracles import reference_deficits, reference_topology, reference_vertex_normals
 
 # the whole Topology record, not only its labels
 ALL_QUERIES = {**QUERIES, "topology": sq.topology}

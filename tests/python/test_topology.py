@@ -8,16 +8,10 @@ import dataclasses
 import numpy as np
 import pytest
 import shapequery as sq
-from conftest import (
-    cube_quads,
-    data_files,
-    load_data_mesh,
-    perturbed_icosphere,
-    reference_genus,
-    reference_topology,
-)
+from conftest import cube_quads, data_files, load_data_mesh, perturbed_icosphere
 from hypothesis import given
 from hypothesis import strategies as st
+from oracles import reference_genus, reference_topology
 
 COUNTS = [
     "vertices",

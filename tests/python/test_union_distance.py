@@ -9,6 +9,7 @@ import shapequery as sq
 from hypothesis import given
 from hypothesis import strategies as st
 from scipy.spatial import cKDTree
+from oracles import inner_polar_balls
 
 
 def boundary_samples(c: np.ndarray, r: np.ndarray, per: int, seed: int) -> np.ndarray:
@@ -173,7 +174,6 @@ def test_inner_polar_balls_hug_the_samples_closer_when_denser():
     # Amenta & Kolluri: every sample lies on the union's boundary (Observation 1), and
     # the boundary converges to the surface (Theorem 16): its distance to the samples
     # shrinks with 8x the samples of a unit sphere.
-    from test_dual_shape import inner_polar_balls
 
     rng = np.random.default_rng(13)
     far, near = [], []

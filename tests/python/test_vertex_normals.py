@@ -8,17 +8,10 @@ import re
 import numpy as np
 import pytest
 import shapequery as sq
-from conftest import (
-    cube_quads,
-    cube_triangles,
-    load_data_mesh,
-    perturbed_icosphere,
-    random_rotation,
-    reference_vertex_normals,
-    unit,
-)
+from conftest import cube_quads, cube_triangles, load_data_mesh, perturbed_icosphere, random_rotation
 from hypothesis import given
 from hypothesis import strategies as st
+from oracles import reference_vertex_normals, unit
 
 WEIGHTINGS = ["angle", "uniform", "area", "area_per_vertex"]
 TRIANGLE_FILES = [

@@ -9,8 +9,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import shapequery as sq
+from oracles import Peer, check_closed_cells
 
-scipy_spatial = pytest.importorskip("scipy.spatial")
+scipy_spatial = Peer("scipy.spatial")  # only the tests that compare with scipy need it
 
 
 def match_rows(a: np.ndarray, b: np.ndarray, tol: float = 1e-9) -> np.ndarray:
@@ -19,38 +20,6 @@ def match_rows(a: np.ndarray, b: np.ndarray, tol: float = 1e-9) -> np.ndarray:
     d, i = tree.query(a)
     assert d.max() < tol
     return i
-
-
-def polyhedron_volume(vertices: np.ndarray, faces: list[np.ndarray]) -> float:
-    """Divergence theorem on the faces (fans), independent of the core's formula."""
-    total = 0.0
-    for f in faces:
-        p = vertices[f]
-        for i in range(1, len(f) - 1):
-            total += np.dot(p[0], np.cross(p[i], p[i + 1])) / 6
-    return total
-
-
-def check_closed_cells(v: sq.PowerDiagram) -> None:
-    c = v.cells
-    assert c is not None
-    dim = v.points.shape[1]
-    for i in range(len(v.points)):
-        faces = c.faces(i)
-        if c.volumes[i] == 0:
-            assert not faces and np.all(np.isnan(c.centroids[i]))
-            continue
-        if dim == 3:
-            # every directed edge is matched by its reverse in another face (closed, oriented)
-            directed = [(int(f[k]), int(f[(k + 1) % len(f)])) for f in faces for k in range(len(f))]
-            assert sorted(directed) == sorted((b, a) for a, b in directed)
-            assert polyhedron_volume(c.vertices, faces) == pytest.approx(c.volumes[i], rel=1e-9)
-        else:
-            loop = [int(f[0]) for f in faces]
-            assert [int(f[1]) for f in faces] == loop[1:] + loop[:1]
-            x, y = c.vertices[loop].T
-            area = 0.5 * np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y)
-            assert area == pytest.approx(c.volumes[i], rel=1e-9)
 
 
 @pytest.mark.parametrize("dim", [2, 3])

@@ -8,8 +8,7 @@ import numpy as np
 import pytest
 import shapequery as sq
 from conftest import cube_triangles, load_data_mesh, perturbed_icosphere
-from test_contains import brute_force_parity
-from test_mass_properties import fan_triangles, prism_cylinder
+from oracles import brute_force_parity, fan_triangles, prism_cylinder
 
 
 def reference_winding_numbers(vertices, triangles, points):
@@ -26,14 +25,17 @@ def reference_winding_numbers(vertices, triangles, points):
     return out
 
 
-@pytest.mark.parametrize("shape", ["icosphere", "prism_polygons", "open_bunny"])
+@pytest.mark.parametrize(
+    "shape", ["icosphere", "prism_polygons", "common3d/stanford-bunny.obj", "trimesh/capsule.obj"]
+)
 def test_against_the_exact_sum(shape, fresh_rng):
+    # the two files are open meshes: a scan with holes, a capsule open along a seam
     if shape == "icosphere":
         v, f = perturbed_icosphere(2, noise=0.2)
     elif shape == "prism_polygons":
         v, f = prism_cylinder(n=9)
     else:
-        data = load_data_mesh("common3d/stanford-bunny.obj")
+        data = load_data_mesh(shape)
         v, f = data.vertices, data.triangles
     v = np.asarray(v)
     lo, hi = v.min(0), v.max(0)
@@ -58,9 +60,10 @@ def test_closed_forms():
     assert w[0] == pytest.approx(5 / 6, abs=1e-12)
 
 
-def test_against_libigl(fresh_rng):
+@pytest.mark.parametrize("name", ["libigl/fertility.off", "trimesh/torus.STL"])
+def test_against_libigl(name, fresh_rng):
     igl = pytest.importorskip("igl")
-    data = load_data_mesh("libigl/fertility.off")
+    data = load_data_mesh(name)
     lo, hi = data.vertices.min(0), data.vertices.max(0)
     points = lo + (hi - lo) * fresh_rng.random((5000, 3))
     ours = sq.winding_number(data.mesh(), points)
