@@ -149,7 +149,7 @@ def in_convex_hull(
     queries : (q, 3) float array-like
     tolerance : float >= 0, optional
         Distance outside a face plane still counted as inside. Default
-        ``1e-12 * `` the diagonal of the hull's bounding box, so that the hull's
+        ``1e-12`` times the diagonal of the hull's bounding box, so that the hull's
         own vertices and points on its faces are inside despite rounding.
     exact : bool
         Decide with exact orientation predicates (``tolerance`` ignored): points on
