@@ -34,3 +34,28 @@ def test_docstring_examples(name: str) -> None:
     assert result.failed == 0
     if name not in ("shapequery._mesh", "shapequery.primitives", "shapequery.io"):
         assert result.attempted > 0, f"{name} has no examples"
+
+
+def test_examples_of_every_public_name() -> None:
+    # The API reference documents shapequery.__all__, whatever submodule defines each
+    # name; doctest those objects (methods included) so that no example the docs show
+    # goes untested, however the modules are laid out.
+    import io
+    import inspect
+
+    import shapequery as sq
+
+    finder = doctest.DocTestFinder(exclude_empty=True)
+    runner = doctest.DocTestRunner(optionflags=doctest.NORMALIZE_WHITESPACE)
+    report = io.StringIO()
+    seen: set[int] = set()
+    for name in sq.__all__:
+        obj = getattr(sq, name)
+        module = obj if inspect.ismodule(obj) else False  # False: follow every member
+        for test in finder.find(obj, f"shapequery.{name}", module=module, globs={}):
+            if id(test.docstring) not in seen:  # a method reached twice runs once
+                seen.add(id(test.docstring))
+                runner.run(test, out=report.write)
+    result = runner.summarize(verbose=False)
+    assert result.failed == 0, report.getvalue()
+    assert result.attempted > 0
