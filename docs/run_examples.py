@@ -15,10 +15,6 @@ import time
 import traceback
 from pathlib import Path
 
-import matplotlib
-
-matplotlib.use("Agg")  # a page may draw; nothing is shown
-
 DOCS = Path(__file__).resolve().parent
 FENCE = re.compile(r"^```python[ \t]*\n(.*?)^```[ \t]*$", re.MULTILINE | re.DOTALL)
 

@@ -20,13 +20,14 @@ fi
 
 echo "== python package"
 python -m pip install -q --upgrade pip >/dev/null 2>&1 || true
-python -m pip install -q ".[test]"
+python -m pip install -q ".[test,docs]"
 
 echo "== mypy"
 python -m mypy python/shapequery --ignore-missing-imports
 
 echo "== pytest"
 python -m pytest tests/python -q -p no:cacheprovider
+docs/build.sh  # sphinx -W, the docstring and guide examples (about half a minute)
 
 echo "== ctest"
 cmake -S . -B "$build/cpp" -DCMAKE_BUILD_TYPE=Release -DSHAPEQUERY_BUILD_TESTS=ON \
