@@ -21,7 +21,7 @@ extensions = [
 ]
 source_suffix = {".rst": "restructuredtext", ".md": "markdown"}
 root_doc = "index"
-exclude_patterns = ["_build", "gallery/*.py", "README.md"]
+exclude_patterns = ["_build"]
 templates_path = ["_templates"]
 
 # The reference documents the top-level names (shapequery.vertex_normals), whatever

@@ -15,11 +15,10 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+import shapequery as sq  # noqa: E402
 from matplotlib.colors import to_rgba  # noqa: E402
 from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection  # noqa: E402
 from PIL import Image  # noqa: E402
-
-import shapequery as sq  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[2]
 OUT = REPO / "docs" / "_static" / "gallery"
@@ -28,7 +27,7 @@ MAX_BYTES = 150_000
 
 
 def data_mesh(name: str) -> sq.Mesh:
-    """A vendored test mesh by its name relative to the mesh folder (e.g. "trimesh/quadknot.obj")."""
+    """A vendored test mesh by its name in the mesh folder, e.g. "trimesh/quadknot.obj"."""
     folders = [REPO / "tests" / "data" / "meshes",  # the vendored copies
                REPO.parent / "shared" / "data" / "meshes",  # beside a checkout
                REPO.parents[1] / "shared" / "data" / "meshes"]  # beside a worktree folder

@@ -12,9 +12,8 @@ Run: python docs/gallery/angle_deficits.py   (writes docs/_static/gallery/angle_
 """
 
 import numpy as np
-from _render import data_mesh, draw_mesh, frame, plt, save
-
 import shapequery as sq
+from _render import data_mesh, draw_mesh, frame, plt, save
 
 fig = plt.figure(figsize=(9, 4.2), dpi=95)
 cmap = plt.get_cmap("RdBu_r")

@@ -9,9 +9,8 @@ Run: python docs/gallery/bounding_volumes.py   (writes docs/_static/gallery/boun
 """
 
 import numpy as np
-from _render import data_mesh, draw_mesh, draw_segments, frame, plt, save
-
 import shapequery as sq
+from _render import data_mesh, draw_mesh, draw_segments, frame, plt, save
 
 knot = data_mesh("trimesh/quadknot.obj")
 points = knot.vertices

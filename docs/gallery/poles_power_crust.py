@@ -11,9 +11,8 @@ Run: python docs/gallery/poles_power_crust.py   (writes docs/_static/gallery/pol
 """
 
 import numpy as np
-from _render import data_mesh, draw_mesh, frame, plt, save
-
 import shapequery as sq
+from _render import data_mesh, draw_mesh, frame, plt, save
 
 knot = data_mesh("trimesh/quadknot.obj")
 points, _ = sq.sample_surface(knot, 30_000, seed=0)

@@ -10,9 +10,8 @@ Run: python docs/gallery/vertex_normals.py   (writes docs/_static/gallery/vertex
 """
 
 import numpy as np
-from _render import data_mesh, draw_mesh, frame, plt, save
-
 import shapequery as sq
+from _render import data_mesh, draw_mesh, frame, plt, save
 
 fig = plt.figure(figsize=(9, 4), dpi=100)
 

@@ -10,11 +10,10 @@ Run: python docs/gallery/voronoi.py   (writes docs/_static/gallery/voronoi.png)
 """
 
 import numpy as np
+import shapequery as sq
 from _render import frame, plt, save, shade
 from matplotlib.collections import PolyCollection
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
-
-import shapequery as sq
 
 rng = np.random.default_rng(3)
 fig = plt.figure(figsize=(9, 4.3), dpi=100)

@@ -4,8 +4,11 @@ from __future__ import annotations
 
 import doctest
 import importlib
+import inspect
+import io
 
 import pytest
+import shapequery as sq
 
 MODULES = [
     "shapequery._mesh",
@@ -40,11 +43,6 @@ def test_examples_of_every_public_name() -> None:
     # The API reference documents shapequery.__all__, whatever submodule defines each
     # name; doctest those objects (methods included) so that no example the docs show
     # goes untested, however the modules are laid out.
-    import io
-    import inspect
-
-    import shapequery as sq
-
     finder = doctest.DocTestFinder(exclude_empty=True)
     runner = doctest.DocTestRunner(optionflags=doctest.NORMALIZE_WHITESPACE)
     report = io.StringIO()
