@@ -44,7 +44,7 @@ html_static_path = ["_static"]
 
 def _check_api_lists_every_public_name(app: object) -> None:
     """api.rst must list exactly shapequery.__all__: a new query cannot go undocumented."""
-    text = (Path(__file__).parent / "api.rst").read_text()
+    text = (DOCS / "api.rst").read_text()
     listed = set(re.findall(r"^   ([A-Za-z_][A-Za-z0-9_]*)$", text, flags=re.MULTILINE))
     public = set(shapequery.__all__)
     missing, extra = sorted(public - listed), sorted(listed - public)
@@ -54,5 +54,33 @@ def _check_api_lists_every_public_name(app: object) -> None:
         )
 
 
+DOCS = Path(__file__).resolve().parent
+HEADERS = DOCS.parent / "cpp" / "include" / "shapequery"
+
+
+def _write_cpp_reference(app: object) -> None:
+    """generated/cpp_headers.rst: every public header, verbatim (their comments are the docs)."""
+    lines = [
+        "C++ headers",
+        "===========",
+        "",
+        "The public headers of the C++ package, as installed: each query's ``Options``",
+        "struct, result and free function, documented in its comments. See",
+        ":doc:`../guide/cpp` for the package and the shape of the API.",
+        "",
+    ]
+    for header in sorted(HEADERS.glob("*.hpp")):
+        title = f"shapequery/{header.name}"
+        lines += [title, "-" * len(title), "",
+                  f".. literalinclude:: ../../cpp/include/shapequery/{header.name}",
+                  "   :language: cpp", ""]
+    out = DOCS / "generated" / "cpp_headers.rst"
+    out.parent.mkdir(exist_ok=True)
+    text = "\n".join(lines)
+    if not out.is_file() or out.read_text() != text:  # unchanged: no rebuild
+        out.write_text(text)
+
+
 def setup(app: object) -> None:
     app.connect("builder-inited", _check_api_lists_every_public_name)  # type: ignore[attr-defined]
+    app.connect("builder-inited", _write_cpp_reference)  # type: ignore[attr-defined]
