@@ -38,7 +38,7 @@ echo "$(basename "$wheel"): $(du -h "$wheel" | cut -f1)"
 
 step "python package (the repaired wheel, with the test dependencies)"
 python -m pip uninstall -q -y shapequery >/dev/null 2>&1 || true
-python -m pip install -q "$wheel[test]"
+python -m pip install -q "$wheel[test,docs]"
 
 step "mypy"
 python -m mypy python/shapequery --ignore-missing-imports
@@ -46,6 +46,9 @@ python -m mypy python/shapequery --ignore-missing-imports
 step "pytest"
 # The consumer test runs in the fresh venv below, against the same wheel.
 python -m pytest tests/python -q -p no:cacheprovider --deselect tests/python/test_cpp_consumer.py
+
+step "docs (sphinx -W, the guide's examples)"
+SHAPEQUERY_DOCTESTS_RAN=1 docs/build.sh
 
 step "ctest"
 ctest --test-dir "$build/wheel" --output-on-failure -j "$jobs"
