@@ -17,23 +17,25 @@ step "system packages"
 if command -v apt-get >/dev/null && [ "$(id -u)" = 0 ]; then
   apt-get update -qq
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
-    libcgal-dev libgmp-dev libmpfr-dev libboost-dev libtbb-dev catch2 g++ patchelf >/dev/null
+    libcgal-dev libgmp-dev libmpfr-dev libboost-dev libtbb-dev catch2 g++ >/dev/null
 else
-  echo "(not root or no apt-get: assuming CGAL, GMP, MPFR, Boost, TBB, Catch2 and patchelf are installed)"
+  echo "(not root or no apt-get: assuming CGAL, GMP, MPFR, Boost, TBB and Catch2 are installed)"
 fi
 
 step "build tools"
 python -m pip install -q --upgrade pip >/dev/null 2>&1 || true
-python -m pip install -q "scikit-build-core>=0.10" "pybind11>=2.12" cmake ninja auditwheel
+# auditwheel needs patchelf >= 0.14.5 (Debian 12 has 0.14.3): PyPI's binary.
+python -m pip install -q "scikit-build-core>=0.10" "pybind11>=2.12" cmake ninja auditwheel "patchelf>=0.14.5"
+export PATH="$(python -c 'import sysconfig; print(sysconfig.get_path("scripts"))'):$PATH"
 
 step "wheel (the one C++ build: library, extension, C++ tests)"
 rm -rf "$build/dist" "$build/wheelhouse"
 # No build isolation: the build folder keeps stable paths, so a second run is incremental.
 python -m pip wheel . --no-deps --no-build-isolation -q -w "$build/dist" \
   -C build-dir="$build/wheel" -C cmake.define.SHAPEQUERY_BUILD_TESTS=ON
-auditwheel repair -w "$build/wheelhouse" "$build"/dist/shapequery-*.whl
+python -m auditwheel repair -w "$build/wheelhouse" "$build"/dist/shapequery-*.whl
 wheel=$(ls "$build"/wheelhouse/shapequery-*.whl)
-auditwheel show "$wheel"
+python -m auditwheel show "$wheel"
 echo "$(basename "$wheel"): $(du -h "$wheel" | cut -f1)"
 
 step "python package (the repaired wheel, with the test dependencies)"
