@@ -85,6 +85,15 @@ set(SHAPEQUERY_SOURCES
 )
 
 add_library(shapequery ${SHAPEQUERY_SOURCES})
+# The queries on one CGAL triangulation type compile as one unit each: instantiating
+# Regular_triangulation_3 (or Delaunay_triangulation_3) and its parallel insertion is most
+# of their compile time, and it is paid once per unit (regular + crust + dual shape: 38 s
+# of CPU as one unit against 90 s as three).
+set_source_files_properties(cpp/src/regular_triangulation.cpp cpp/src/power_crust.cpp
+  cpp/src/dual_shape.cpp PROPERTIES UNITY_GROUP regular_triangulation_3)
+set_source_files_properties(cpp/src/delaunay.cpp cpp/src/poles.cpp
+  PROPERTIES UNITY_GROUP delaunay_triangulation_3)
+set_target_properties(shapequery PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 add_library(shapequery::shapequery ALIAS shapequery)
 target_compile_features(shapequery PUBLIC cxx_std_17)
 set_target_properties(shapequery PROPERTIES
