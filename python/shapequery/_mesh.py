@@ -97,6 +97,11 @@ class Mesh:
     def __setattr__(self, name: str, value: Any) -> None:
         raise AttributeError("Mesh is immutable")
 
+    def __reduce__(self) -> tuple[Any, tuple[np.ndarray, np.ndarray, np.ndarray]]:
+        # pickle (multiprocessing, Dask workers) cannot restore slots through the
+        # immutable __setattr__: rebuild from CSR, which checks the arrays again
+        return Mesh.from_csr, (self._vertices, self.offsets, self.indices)
+
     @property
     def vertices(self) -> np.ndarray:
         """(n, 3) float64, read-only."""

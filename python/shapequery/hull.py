@@ -8,6 +8,7 @@ from typing import Any, Optional
 import numpy as np
 
 from . import _core
+from ._dask import is_dask_array, map_point_chunks
 from ._mesh import Mesh
 from ._typing import HullMethod
 from ._validate import choice, points_array
@@ -171,6 +172,9 @@ def in_convex_hull(
     [True, False]
     """
     hull = hull_or_points if isinstance(hull_or_points, ConvexHull) else convex_hull(hull_or_points)
+    if is_dask_array(queries):
+        return map_point_chunks(in_convex_hull, hull, queries, "queries", np.bool_,
+                                tolerance=tolerance, exact=exact)
     q = points_array(queries, "queries")
     v = hull.vertices
     if tolerance is None:

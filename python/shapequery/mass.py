@@ -9,6 +9,7 @@ import numpy as np
 
 from . import _core
 from ._mesh import as_mesh
+from ._dask import is_dask_array, map_point_chunks
 from ._typing import CentroidMethod, Closure, InsideMethod
 from ._validate import choice, points_array
 
@@ -386,6 +387,9 @@ def contains(
     """
     m = as_mesh(mesh)
     code = choice(method, "method", _INSIDE)
+    if is_dask_array(points):
+        _beta(beta)
+        return map_point_chunks(contains, m, points, "points", np.bool_, method=method, beta=beta)
     p = points_array(points, "points")
     inside = _core.contains(*m._core_args, p, code, _beta(beta))
     return inside.view(np.bool_)
@@ -426,5 +430,8 @@ def winding_number(mesh: Any, points: Any, *, beta: float = 2.0) -> np.ndarray:
     [1.0, 0.0]
     """
     m = as_mesh(mesh)
+    if is_dask_array(points):
+        _beta(beta)
+        return map_point_chunks(winding_number, m, points, "points", np.float64, beta=beta)
     p = points_array(points, "points")
     return _core.winding_number(*m._core_args, p, _beta(beta))

@@ -18,6 +18,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _core
+from ._dask import is_dask_array, map_point_chunks
 from ._errors import InvalidInputError
 from ._shapes import SimplicialComplex
 from ._validate import choice, float_array, points_array
@@ -176,8 +177,15 @@ def union_distance(centers: ArrayLike, radii: ArrayLike, points: ArrayLike) -> n
     array([ 1.      , -0.866025])
     """
     c, r = _balls(centers, radii)
+    if is_dask_array(points):
+        return map_point_chunks(_union_distance_of, (c, r), points, "points", np.float64)
     p = points_array(points, "points")
     return _core.union_distance(c, r, p)
+
+
+def _union_distance_of(balls: tuple[np.ndarray, np.ndarray], points: ArrayLike) -> np.ndarray:
+    """:func:`union_distance` with the balls as one argument (what a Dask chunk gets)."""
+    return union_distance(balls[0], balls[1], points)
 
 
 @dataclass(frozen=True)
