@@ -18,6 +18,7 @@ from ._errors import (
 )
 from ._mesh import Mesh, as_mesh
 from ._shapes import Balls, SimplicialComplex
+from .batch import batch
 from .bounds import (
     AxisAlignedBox,
     Ball,
@@ -94,6 +95,7 @@ __all__ = [
     "aabb",
     "angle_deficits",
     "as_mesh",
+    "batch",
     "bounding_cylinder",
     "bounding_sphere",
     "centroid",

@@ -1,5 +1,5 @@
 """Command line: ``shapequery report [MESH]``, ``shapequery medial-axis INPUT -o OUTDIR``,
-``shapequery --cmake-dir``."""
+``shapequery batch INPUT... -o props.parquet``, ``shapequery --cmake-dir``."""
 
 from __future__ import annotations
 
@@ -30,6 +30,7 @@ def main(argv: list[str] | None = None) -> int:
     report_parser.add_argument("mesh", nargs="?", help="PLY, OBJ, OFF or STL file; "
                                "omitted: the bundled demo torus")
     _add_medial_axis_parser(commands)
+    _add_batch_parser(commands)
     args = parser.parse_args(argv)
 
     if args.version or args.cmake_dir or args.prefix or args.include_dir:
@@ -56,6 +57,8 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     if args.command == "medial-axis":
         return _medial_axis(args)
+    if args.command == "batch":
+        return _batch(args)
     parser.print_help()
     return 1
 
@@ -152,6 +155,116 @@ def _medial_axis(args: Any) -> int:
     for path in paths.values():
         print(f"wrote          {path}")
     return 0
+
+
+def _add_batch_parser(commands: Any) -> None:
+    from shapequery.batch import DEFAULT_QUERIES, QUERIES
+
+    p = commands.add_parser(
+        "batch", help="a table of properties (Parquet or CSV) of a collection of mesh files, "
+        "computed on Dask",
+        description="One row per mesh file: counts, topology, area, mass properties, hull, "
+        "bounding volumes, the time taken, and the error where a file failed. Runs on a "
+        "LocalCluster of worker processes, or on the Dask cluster at --scheduler. Needs the "
+        "batch extra: pip install 'shapequery[batch]'.")
+    p.add_argument("inputs", nargs="+", metavar="INPUT",
+                   help="mesh files, folders (searched recursively for PLY, OBJ, OFF, STL) "
+                   "or glob patterns")
+    p.add_argument("-o", "--output", required=True, metavar="OUTPUT",
+                   help="a Parquet dataset (a folder, e.g. props.parquet) or a .csv file")
+    p.add_argument("--queries", default=",".join(DEFAULT_QUERIES), metavar="Q1,Q2,...",
+                   help=f"the queries whose columns the table gets, from: {', '.join(QUERIES)} "
+                   f"(default: {','.join(DEFAULT_QUERIES)}; medial_axis is opt-in)")
+    p.add_argument("--obb-method", choices=("fast", "pca", "search", "exact"), default="fast",
+                   help="method of oriented_bounding_box (default fast; exact is quadratic "
+                   "in the hull's edges)")
+    p.add_argument("--scheduler", metavar="ADDRESS",
+                   help="a running Dask scheduler (tcp://host:8786); default: a LocalCluster")
+    p.add_argument("--workers", type=int, metavar="N",
+                   help="worker processes of the LocalCluster (default: Dask's choice)")
+    p.add_argument("--memory-limit", default="auto", metavar="LIMIT",
+                   help="per LocalCluster worker (e.g. 2GB; default auto); a worker over it "
+                   "is restarted and its file retried once")
+    p.add_argument("--resume", action="store_true",
+                   help="append to an existing OUTPUT, skipping the files it holds")
+    p.add_argument("--rows-per-part", type=int, default=1000, metavar="N",
+                   help="rows buffered before they are written (one Parquet part; default 1000)")
+    p.add_argument("--quiet", action="store_true", help="no progress line")
+
+
+def _batch(args: Any) -> int:
+    import time
+    from collections import Counter
+
+    from shapequery._errors import InvalidInputError
+    from shapequery.batch import (Progress, TableWriter, batch_rows, find_mesh_files,
+                                  local_cluster, missing_extra, query_error_types)
+
+    name = "shapequery batch"
+    hint = missing_extra()
+    if hint:
+        print(f"{name}: {hint}", file=sys.stderr)
+        return 2
+    start = time.perf_counter()
+    try:
+        files = find_mesh_files(args.inputs)
+        writer = TableWriter(args.output, args.queries, resume=args.resume,
+                                 rows_per_part=args.rows_per_part)
+    except (OSError, InvalidInputError) as exc:
+        print(f"{name}: {exc}", file=sys.stderr)
+        return 2
+    todo = [f for f in files if f not in writer.written]
+    skipped = len(files) - len(todo)
+    failures: Counter[str] = Counter()
+    query_failures: Counter[str] = Counter()
+    meter = None if args.quiet else Progress(len(todo), sys.stderr)
+    from distributed import Client
+
+    cluster = None
+    interrupted = False
+    done = 0
+    try:
+        if args.scheduler:
+            client = Client(args.scheduler)
+        else:
+            cluster = local_cluster(args.workers, _memory_limit(args.memory_limit))
+            client = Client(cluster)
+        try:
+            for row in batch_rows(todo, client, queries=writer.queries,
+                                      obb_method=args.obb_method):
+                writer.add(row)
+                done += 1
+                if row["error"] is not None:
+                    failures[row["error"].split(":", 1)[0]] += 1
+                query_failures.update(query_error_types(row["query_errors"]))
+                if meter:
+                    meter.update(row)
+        finally:
+            client.close()
+            if cluster is not None:
+                cluster.close()
+    except KeyboardInterrupt:
+        interrupted = True
+    finally:
+        writer.close()
+        if meter:
+            meter.close()
+    seconds = time.perf_counter() - start
+    print(f"files      {len(files)} ({skipped} already in {args.output}, {done} processed)")
+    print(f"failed     {sum(failures.values())}"
+          + "".join(f", {k} {v}" for k, v in failures.most_common()))
+    print(f"query errors {sum(query_failures.values())}"
+          + "".join(f", {k} {v}" for k, v in query_failures.most_common()))
+    print(f"wall time  {seconds:.1f} s ({done / seconds:.1f} files/s)")
+    print(f"wrote      {args.output}")
+    if interrupted:
+        print(f"{name}: interrupted; run again with --resume to finish", file=sys.stderr)
+        return 130
+    return 0
+
+
+def _memory_limit(text: str) -> str | None:
+    return None if text.lower() in ("none", "0") else text
 
 
 if __name__ == "__main__":
