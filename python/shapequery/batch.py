@@ -331,8 +331,9 @@ def local_cluster(workers: int | None = None, memory_limit: str | float | None =
     from distributed import LocalCluster
 
     with dask.config.set({"distributed.scheduler.allowed-failures": 1}):
+        # the HTTP server on a free local port: 8787 may be taken by another cluster
         return LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                            memory_limit=memory_limit, dashboard_address=None)
+                            memory_limit=memory_limit, dashboard_address="127.0.0.1:0")
 
 
 def batch_rows(
@@ -368,7 +369,7 @@ def batch_rows(
         return future
 
     first = [f for f in (submit() for _ in range(IN_FLIGHT)) if f is not None]
-    done = as_completed(first)
+    done = as_completed(first, loop=client.loop)
     del first
     for future in done:
         path = path_of.pop(future.key)
