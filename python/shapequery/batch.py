@@ -348,7 +348,7 @@ def batch_rows(
     Every path gives exactly one row. Each file is one task with ``retries=1``; a task
     that still fails (its worker died again: ``KilledWorker``) gives a row with the
     exception as ``error``. A finished task's result is released once yielded, so a
-    worker dying later does not recompute it.
+    worker dying later does not compute it again; one lost before it was yielded is.
     """
     from distributed import as_completed
 
@@ -373,10 +373,12 @@ def batch_rows(
     del first
     for future in done:
         path = path_of.pop(future.key)
-        if future.status == "finished":
+        try:
+            # a result lost with its worker after the task finished is computed again
+            # (result() waits for it); a task that failed twice raises KilledWorker
             row = future.result()
-        else:
-            row = _empty_row(path, names, _describe(future.exception()))
+        except Exception as exc:
+            row = _empty_row(path, names, _describe(exc))
         future.release()
         del future
         following = submit()

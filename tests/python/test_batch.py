@@ -252,8 +252,9 @@ def test_glob_and_folder_inputs(collection, mesh_names):
 
 
 def test_a_killed_worker_loses_and_doubles_no_row(tmp_path, mesh_folder, client):
-    """SIGKILL of a worker process while it runs a file: Dask replaces the worker and
-    runs its file again; every file gives exactly one row, none of them an error."""
+    """SIGKILL of a worker process that holds finished results not yet read and runs a
+    file: Dask replaces the worker and runs both files again; every file gives exactly
+    one row, none of them an error."""
     paths = []
     for i in range(16):
         paths.append(str(tmp_path / f"torus_{i:02d}.STL"))
@@ -263,9 +264,12 @@ def test_a_killed_worker_loses_and_doubles_no_row(tmp_path, mesh_folder, client)
     for row in batch_rows(paths, client, queries=["topology", "mass_properties"]):
         rows.append(row)
         if killed is None and len(rows) == 2:
-            busy = [w for w, keys in client.processing().items() if keys]
-            assert busy, "no worker is running a file"
-            pid = client.run(os.getpid, workers=[busy[0]])[busy[0]]
+            deadline = time.monotonic() + 30
+            while not (victims := [w for w, keys in client.has_what().items()
+                                   if keys and client.processing()[w]]):
+                assert time.monotonic() < deadline, "no worker holds a result and runs a file"
+                time.sleep(0.01)  # rows are not read meanwhile: results wait on the workers
+            pid = client.run(os.getpid, workers=[victims[0]])[victims[0]]
             os.kill(pid, signal.SIGKILL)
             killed = pid
     assert killed is not None
