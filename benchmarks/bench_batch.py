@@ -167,7 +167,10 @@ def dask_contains(n_points: int, chunk: int) -> dict:
     with local_cluster(workers=2, memory_limit=None) as cluster, Client(cluster) as client:
         client.wait_for_workers(2)
         before = client.run(_rss)
-        points = da.random.default_rng(0).uniform(lo, hi, size=(n_points, 3), chunks=(chunk, 3))
+        # random() then scaled: uniform(lo, hi) with array bounds puts them, broadcast to
+        # the full shape, into the graph (192 MB for 4e6 points)
+        unit = da.random.default_rng(0).random(size=(n_points, 3), chunks=(chunk, 3))
+        points = unit * (hi - lo) + lo
         inside = sq.contains(mesh, points)
         start = time.perf_counter()
         count = int(inside.sum().compute())

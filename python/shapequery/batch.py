@@ -31,9 +31,10 @@ aabb                      aabb_lower_{x,y,z}, aabb_upper_{x,y,z}
 medial_axis (opt-in)      medial_axis_poles, medial_axis_inner_balls, medial_axis_crust_faces
 ========================  ==============================================================
 
-The default queries cost O(n log n) at most; ``oriented_bounding_box`` uses
-``method="fast"`` unless ``obb_method`` says otherwise (``"exact"`` is opt-in: it is
-quadratic in the hull's edges). ``medial_axis`` runs :func:`shapequery.medial_axis` on
+The default queries cost O(n log n) at most; ``oriented_bounding_box`` is the box of
+the convex hull's vertices (the same boxes enclose them as the mesh; the hull is
+computed once for both queries) with ``method="fast"`` unless ``obb_method`` says
+otherwise (``"exact"`` is opt-in: it is quadratic in the hull's edges). ``medial_axis`` runs :func:`shapequery.medial_axis` on
 ``MEDIAL_SAMPLES`` area-uniform surface samples (seed 0, noise of ``MEDIAL_NOISE`` of
 the diagonal), as ``shapequery report`` does.
 """
@@ -175,60 +176,76 @@ def find_mesh_files(inputs: str | os.PathLike[str] | Iterable[str | os.PathLike[
 # --------------------------------------------------------------------------- one file
 
 
-def _topology(mesh: Any, _: str) -> list[Any]:
+class _File:
+    """One loaded mesh, the options of its queries, and its hull (computed once: both
+    ``convex_hull`` and ``oriented_bounding_box`` use it)."""
+
+    def __init__(self, mesh: Any, obb_method: str) -> None:
+        self.mesh, self.obb_method = mesh, obb_method
+        self._hull: Any = None
+
+    @property
+    def hull(self) -> Any:
+        if self._hull is None:
+            from .hull import convex_hull
+
+            self._hull = convex_hull(self.mesh)
+        return self._hull
+
+
+def _topology(f: _File) -> list[Any]:
     from .topology import topology
 
-    t = topology(mesh)
+    t = topology(f.mesh)
     return [t.euler_characteristic, t.components, t.boundary_loops, t.is_closed,
             t.is_oriented, t.genus]
 
 
-def _face_areas(mesh: Any, _: str) -> list[Any]:
+def _face_areas(f: _File) -> list[Any]:
     from .normals import face_areas
 
-    return [float(face_areas(mesh).sum())]
+    return [float(face_areas(f.mesh).sum())]
 
 
-def _mass_properties(mesh: Any, _: str) -> list[Any]:
+def _mass_properties(f: _File) -> list[Any]:
     from .mass import mass_properties
 
-    p = mass_properties(mesh)
+    p = mass_properties(f.mesh)
     return [p.volume, *p.center_of_mass.tolist(), *p.principal_moments.tolist()]
 
 
-def _convex_hull(mesh: Any, _: str) -> list[Any]:
-    from .hull import convex_hull
-
-    h = convex_hull(mesh)
-    return [h.volume, h.area]
+def _convex_hull(f: _File) -> list[Any]:
+    return [f.hull.volume, f.hull.area]
 
 
-def _minimal_enclosing_ball(mesh: Any, _: str) -> list[Any]:
+def _minimal_enclosing_ball(f: _File) -> list[Any]:
     from .bounds import minimal_enclosing_ball
 
-    b = minimal_enclosing_ball(mesh)
+    b = minimal_enclosing_ball(f.mesh)
     return [*b.center.tolist(), b.radius]
 
 
-def _oriented_bounding_box(mesh: Any, obb_method: str) -> list[Any]:
+def _oriented_bounding_box(f: _File) -> list[Any]:
     from .bounds import oriented_bounding_box
 
-    box = oriented_bounding_box(mesh, method=obb_method)  # type: ignore[arg-type]
+    # a box holds the mesh iff it holds the hull's vertices: the box of those (about
+    # 8x faster for "fast" on 10^5 faces, which else builds the hull again)
+    box = oriented_bounding_box(f.hull.mesh.vertices, method=f.obb_method)  # type: ignore[arg-type]
     return [*box.extents.tolist(), box.volume]
 
 
-def _aabb(mesh: Any, _: str) -> list[Any]:
+def _aabb(f: _File) -> list[Any]:
     from .bounds import aabb
 
-    box = aabb(mesh)
+    box = aabb(f.mesh)
     return [*box.lower.tolist(), *box.upper.tolist()]
 
 
-def _medial_axis(mesh: Any, _: str) -> list[Any]:
+def _medial_axis(f: _File) -> list[Any]:
     from .pipeline import medial_axis
     from .sampling import sample_surface
 
-    points = sample_surface(mesh, MEDIAL_SAMPLES, seed=0).points
+    points = sample_surface(f.mesh, MEDIAL_SAMPLES, seed=0).points
     diagonal = float(np.linalg.norm(points.max(axis=0) - points.min(axis=0)))
     points = points + np.random.default_rng(0).normal(scale=MEDIAL_NOISE * diagonal,
                                                       size=points.shape)
@@ -236,7 +253,7 @@ def _medial_axis(mesh: Any, _: str) -> list[Any]:
     return [len(ma.poles.radii), len(ma.inner_balls.radii), ma.crust.n_faces]
 
 
-_COMPUTE: dict[str, Callable[[Any, str], list[Any]]] = {
+_COMPUTE: dict[str, Callable[[_File], list[Any]]] = {
     "topology": _topology,
     "face_areas": _face_areas,
     "mass_properties": _mass_properties,
@@ -289,9 +306,10 @@ def process_file(path: str, queries: tuple[str, ...], obb_method: str = "fast") 
         return row
     row.update(n_vertices=mesh.n_vertices, n_faces=mesh.n_faces)
     failures = []
+    file = _File(mesh, obb_method)
     for query in queries:
         try:
-            values = _COMPUTE[query](mesh, obb_method)
+            values = _COMPUTE[query](file)
         except Exception as exc:
             failures.append(f"{query}: {_describe(exc)}")
             continue

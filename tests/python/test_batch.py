@@ -124,9 +124,9 @@ def serial_values(mesh: sq.Mesh) -> dict[str, list | Exception]:
         "minimal_enclosing_ball": lambda: (
             lambda b: [*b.center, b.radius]
         )(sq.minimal_enclosing_ball(mesh)),
-        "oriented_bounding_box": lambda: (
+        "oriented_bounding_box": lambda: (  # the box of the hull's vertices, as documented
             lambda b: [*b.extents, b.volume]
-        )(sq.oriented_bounding_box(mesh, method="fast")),
+        )(sq.oriented_bounding_box(sq.convex_hull(mesh).mesh.vertices, method="fast")),
         "aabb": lambda: (lambda b: [*b.lower, *b.upper])(sq.aabb(mesh)),
     }
     out: dict[str, list | Exception] = {}
