@@ -344,14 +344,19 @@ def _require_extra() -> None:
 
 def local_cluster(workers: int | None = None, memory_limit: str | float | None = "auto") -> Any:
     """A ``LocalCluster`` of single-threaded worker processes whose scheduler gives a
-    file one retry after its worker dies (``allowed-failures`` 1), then fails it."""
+    file one retry after its worker dies (``allowed-failures`` 1), then fails it.
+
+    The core runs each call on one thread in these workers (``SHAPEQUERY_NUM_THREADS``
+    1 unless set): the processes are the parallelism, one per core by default."""
     import dask
     from distributed import LocalCluster
 
+    env = {"SHAPEQUERY_NUM_THREADS": os.environ.get("SHAPEQUERY_NUM_THREADS", "1")}
     with dask.config.set({"distributed.scheduler.allowed-failures": 1}):
         # the HTTP server on a free local port: 8787 may be taken by another cluster
         return LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                            memory_limit=memory_limit, dashboard_address="127.0.0.1:0")
+                            memory_limit=memory_limit, dashboard_address="127.0.0.1:0",
+                            env=env)
 
 
 def batch_rows(

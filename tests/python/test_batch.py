@@ -283,6 +283,15 @@ def test_a_killed_worker_loses_and_doubles_no_row(tmp_path, mesh_folder, client)
     assert killed not in client.run(os.getpid).values()  # a new process took its place
 
 
+def test_local_workers_run_the_core_on_one_thread(client):
+    """One file per process and one process per core: the core's threads would
+    oversubscribe the cores."""
+    expected = os.environ.get("SHAPEQUERY_NUM_THREADS", "1")
+    threads = client.run(lambda: os.environ.get("SHAPEQUERY_NUM_THREADS"))
+    assert list(threads.values()) == [expected, expected]
+    assert all(n == 1 for n in client.nthreads().values())
+
+
 def _cli_env() -> dict[str, str]:
     env = dict(os.environ)
     package_parent = str(Path(sq.__file__).resolve().parents[1])
