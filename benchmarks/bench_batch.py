@@ -52,7 +52,8 @@ SOURCES = (
 
 
 def mesh_folder() -> Path:
-    for candidate in (REPO / "tests" / "data" / "meshes", REPO.parent / "shared" / "data" / "meshes",
+    for candidate in (REPO / "tests" / "data" / "meshes",
+                      REPO.parent / "shared" / "data" / "meshes",
                       REPO.parents[1] / "shared" / "data" / "meshes"):
         if (candidate / "trimesh").is_dir():
             return candidate
@@ -78,7 +79,8 @@ def rotation(rng: np.random.Generator) -> np.ndarray:
     return q if np.linalg.det(q) > 0 else -q
 
 
-def generate(folder: Path, count: int, max_faces: int, seed: int = 0) -> tuple[list[str], list[int]]:
+def generate(folder: Path, count: int, max_faces: int,
+             seed: int = 0) -> tuple[list[str], list[int]]:
     """``count`` PLY files (paths, face counts): each source mesh moved rigidly and
     subdivided 0..k times; file i is level i mod the number of levels, so any first
     files have the collection's mix of sizes."""
@@ -199,7 +201,6 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--json", help="write the figures here")
     args = parser.parse_args(argv)
 
-    import shapequery as sq
     from shapequery.batch import DEFAULT_QUERIES, process_file
 
     folder = Path(args.dir or tempfile.mkdtemp(prefix="sq_batch_"))

@@ -197,8 +197,15 @@ def _batch(args: Any) -> int:
     from collections import Counter
 
     from shapequery._errors import InvalidInputError
-    from shapequery.batch import (Progress, TableWriter, batch_rows, find_mesh_files,
-                                  local_cluster, missing_extra, query_error_types)
+    from shapequery.batch import (
+        Progress,
+        TableWriter,
+        batch_rows,
+        find_mesh_files,
+        local_cluster,
+        missing_extra,
+        query_error_types,
+    )
 
     name = "shapequery batch"
     hint = missing_extra()

@@ -38,9 +38,9 @@ def _share(geometry: Any) -> Any:
             pass
         else:
             return client.scatter(geometry, broadcast=True, hash=False)
-    import dask
+    from dask.delayed import delayed
 
-    return dask.delayed(geometry, pure=True, traverse=False)
+    return delayed(geometry, pure=True, traverse=False)
 
 
 def _chunk(

@@ -34,7 +34,8 @@ medial_axis (opt-in)      medial_axis_poles, medial_axis_inner_balls, medial_axi
 The default queries cost O(n log n) at most; ``oriented_bounding_box`` is the box of
 the convex hull's vertices (the same boxes enclose them as the mesh; the hull is
 computed once for both queries) with ``method="fast"`` unless ``obb_method`` says
-otherwise (``"exact"`` is opt-in: it is quadratic in the hull's edges). ``medial_axis`` runs :func:`shapequery.medial_axis` on
+otherwise (``"exact"`` is opt-in: it is quadratic in the hull's edges).
+``medial_axis`` runs :func:`shapequery.medial_axis` on
 ``MEDIAL_SAMPLES`` area-uniform surface samples (seed 0, noise of ``MEDIAL_NOISE`` of
 the diagonal), as ``shapequery report`` does.
 """
@@ -375,8 +376,8 @@ def batch_rows(
     """
     from distributed import as_completed
 
-    from .bounds import _BOX
     from ._validate import choice
+    from .bounds import _BOX
 
     names = _query_names(queries)
     choice(obb_method, "obb_method", _BOX)

@@ -445,7 +445,8 @@ def test_dask_array_geometry_is_scattered_to_every_worker(client):
 
 def test_dask_array_bad_points_are_named():
     mesh = conftest.load_data_mesh("trimesh/torus.STL").mesh()
-    with pytest.raises(sq.InvalidInputError, match=r"points must have shape \(n, 3\), got \(10, 2\)"):
+    with pytest.raises(sq.InvalidInputError,
+                       match=r"points must have shape \(n, 3\), got \(10, 2\)"):
         sq.contains(mesh, da.zeros((10, 2), chunks=5))
     with pytest.raises(sq.InvalidInputError, match="queries must be a real array"):
         sq.in_convex_hull(mesh.vertices, da.zeros((10, 3), chunks=5, dtype=bool))
