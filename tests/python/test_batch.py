@@ -17,6 +17,7 @@ import shutil
 import signal
 import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -281,6 +282,42 @@ def test_a_killed_worker_loses_and_doubles_no_row(tmp_path, mesh_folder, client)
         np.testing.assert_allclose(row["volume"], expected["mass_properties"][0], rtol=1e-9)
     client.wait_for_workers(2, timeout=60)
     assert killed not in client.run(os.getpid).values()  # a new process took its place
+
+
+def test_a_file_whose_worker_dies_twice_is_a_failed_row(tmp_path, mesh_folder, client):
+    """Each worker that starts the file is killed: the file runs on a second worker
+    (retried once), then its row carries KilledWorker; the run does not stop."""
+    slow = tmp_path / "torus.STL"  # the medial axis takes seconds: time to kill
+    shutil.copy(mesh_folder / "torus.STL", slow)
+    killed: list[int] = []
+    stop = threading.Event()
+
+    def kill_whoever_runs_it() -> None:
+        while not stop.is_set():
+            for worker, keys in client.processing().items():
+                if not keys:
+                    continue
+                try:
+                    pid = client.run(os.getpid, workers=[worker])[worker]
+                except Exception:  # the worker went away meanwhile
+                    continue
+                if pid not in killed:
+                    os.kill(pid, signal.SIGKILL)
+                    killed.append(pid)
+            time.sleep(0.02)
+
+    killer = threading.Thread(target=kill_whoever_runs_it, daemon=True)
+    killer.start()
+    try:
+        rows = list(batch_rows([str(slow)], client, queries=["medial_axis"]))
+    finally:
+        stop.set()
+        killer.join()
+    assert len(killed) == 2
+    assert len(rows) == 1 and rows[0]["path"] == str(slow)
+    assert rows[0]["error"].startswith("KilledWorker: ")
+    assert rows[0]["size"] == slow.stat().st_size and rows[0]["medial_axis_poles"] is None
+    client.wait_for_workers(2, timeout=60)
 
 
 def test_local_workers_run_the_core_on_one_thread(client):
