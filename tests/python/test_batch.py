@@ -36,6 +36,7 @@ from shapequery.__main__ import main  # noqa: E402
 from shapequery.batch import (  # noqa: E402
     DEFAULT_QUERIES,
     QUERIES,
+    Progress,
     batch_rows,
     columns,
     find_mesh_files,
@@ -387,6 +388,23 @@ def test_cli_csv_output_and_summary(tmp_path, collection, client, capsys):
 
     pdt.assert_frame_equal(_comparable(written), _comparable(expected))
     assert str(written["genus"].dtype) == "Int64" and str(written["is_closed"].dtype) == "boolean"
+    capsys.readouterr()
+    other = ["batch", str(collection), "-o", str(out), "--queries", "topology", "--resume"]
+    assert main(other) == 2  # other columns than the table's: refused, nothing written
+    assert "other columns than these queries" in capsys.readouterr().err
+    pdt.assert_frame_equal(read_table(out), written)
+
+
+def test_progress_line_counts_done_failed_and_rate():
+    import io
+
+    stream = io.StringIO()
+    meter = Progress(3, stream)
+    meter.update({"error": None})
+    meter.update({"error": "InvalidInputError: bad"})
+    meter.close()
+    line = stream.getvalue().strip().splitlines()[-1]
+    assert "2/3 files, 1 failed, " in line and line.endswith(" files/s")
 
 
 def test_cli_names_the_extra_when_a_package_is_missing(monkeypatch, tmp_path, capsys):
