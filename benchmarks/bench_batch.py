@@ -106,20 +106,65 @@ def generate(folder: Path, count: int, max_faces: int,
     return paths, faces
 
 
-def trimesh_properties(path: str) -> dict:
-    import trimesh
+def trimesh_calls() -> tuple:
+    """(label, call on a loaded Trimesh) for the properties the trimesh loop computes:
+    the counterparts of the default queries."""
     import trimesh.nsphere
 
+    return (
+        ("euler_number", lambda tm: tm.euler_number), ("body_count", lambda tm: tm.body_count),
+        ("is_watertight", lambda tm: tm.is_watertight),
+        ("is_winding_consistent", lambda tm: tm.is_winding_consistent),
+        ("area, volume, center_mass, inertia",
+         lambda tm: (tm.area, tm.volume, tm.center_mass, tm.principal_inertia_components)),
+        ("convex_hull.volume", lambda tm: tm.convex_hull.volume),
+        ("minimum_nsphere", trimesh.nsphere.minimum_nsphere),
+        ("bounding_box_oriented", lambda tm: tm.bounding_box_oriented.volume),
+        ("bounds", lambda tm: tm.bounds),
+    )  # fmt: skip
+
+
+def trimesh_properties(path: str, calls: tuple) -> list:
+    import trimesh
+
     tm = trimesh.load(path, force="mesh")
-    center, radius = trimesh.nsphere.minimum_nsphere(tm.vertices)
-    return {
-        "euler_characteristic": tm.euler_number, "components": tm.body_count,
-        "is_closed": tm.is_watertight, "is_oriented": tm.is_winding_consistent,
-        "area": tm.area, "volume": tm.volume, "center_of_mass": tm.center_mass,
-        "principal_moments": tm.principal_inertia_components,
-        "convex_hull_volume": tm.convex_hull.volume, "ball": (center, radius),
-        "obb_volume": tm.bounding_box_oriented.volume, "aabb": tm.bounds,
-    }  # fmt: skip
+    return [call(tm) for _, call in calls]
+
+
+def breakdown(paths: list[str]) -> dict:
+    """Seconds per query (shapequery, in this process) and per property (trimesh)."""
+    import shapequery as sq
+    from shapequery.batch import _COMPUTE, DEFAULT_QUERIES, _File
+
+    ours: dict[str, float] = dict.fromkeys(["load", *DEFAULT_QUERIES], 0.0)
+    try:
+        calls = trimesh_calls()
+    except ImportError:
+        calls = ()
+    theirs: dict[str, float] = dict.fromkeys(["load", *(k for k, _ in calls)], 0.0)
+    for path in paths:
+        start = time.perf_counter()
+        file = _File(sq.load(path), "fast")
+        ours["load"] += time.perf_counter() - start
+        for query in DEFAULT_QUERIES:
+            start = time.perf_counter()
+            try:
+                _COMPUTE[query](file)
+            except sq.ShapeQueryError:
+                pass
+            ours[query] += time.perf_counter() - start
+        if not calls:
+            continue
+        import trimesh
+
+        start = time.perf_counter()
+        tm = trimesh.load(path, force="mesh")
+        theirs["load"] += time.perf_counter() - start
+        for label, call in calls:
+            start = time.perf_counter()
+            call(tm)
+            theirs[label] += time.perf_counter() - start
+    return {"shapequery": ours, "trimesh": theirs}
 
 
 def loop(fn, paths: list[str]) -> float:
@@ -197,6 +242,9 @@ def main(argv: list[str] | None = None) -> int:
                         help="files of the collection the trimesh loop is timed on")
     parser.add_argument("--points", type=float, default=1e8)
     parser.add_argument("--chunk", type=float, default=1e6)
+    parser.add_argument("--breakdown", type=int, default=0, metavar="N",
+                        help="also time each query and trimesh property over the first N "
+                        "files")
     parser.add_argument("--dir", help="folder for the collection (default: a temporary one)")
     parser.add_argument("--json", help="write the figures here")
     args = parser.parse_args(argv)
@@ -217,9 +265,8 @@ def main(argv: list[str] | None = None) -> int:
     rates: dict[str, float] = {}
     sample = paths[: args.trimesh_files]
     try:
-        import trimesh  # noqa: F401
-
-        seconds = loop(trimesh_properties, sample)
+        calls = trimesh_calls()
+        seconds = loop(lambda p: trimesh_properties(p, calls), sample)
         rates["trimesh loop"] = len(sample) / seconds
         print(f"trimesh loop        {len(sample):5d} files {seconds:8.1f} s "
               f"{rates['trimesh loop']:8.2f} files/s  (the first {len(sample)} files)")
@@ -239,6 +286,13 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{key:<19} {len(paths):5d} files {seconds:8.1f} s {rates[key]:8.2f} files/s  "
               f"(cluster start {startup:.1f} s, {failed} failed)")
     results["files_per_s"] = rates
+
+    if args.breakdown:
+        parts = breakdown(paths[: args.breakdown])
+        results["breakdown_seconds"] = parts
+        for side, seconds in parts.items():
+            print(f"{side} over the first {args.breakdown} files ({sum(seconds.values()):.1f} s): "
+                  + ", ".join(f"{k} {v:.2f}" for k, v in seconds.items()))
 
     c = dask_contains(int(args.points), int(args.chunk))
     results["dask_contains"] = c
