@@ -148,6 +148,8 @@ def in_convex_hull(
     ----------
     hull_or_points : ConvexHull, or points / a mesh whose hull is computed first
     queries : (q, 3) float array-like
+        Or a ``dask.array`` of them: the result is then a lazy dask array, each
+        chunk of rows one call (the hull sent once to the workers).
     tolerance : float >= 0, optional
         Distance outside a face plane still counted as inside. Default
         ``1e-12 * `` the diagonal of the hull's bounding box, so that the hull's

@@ -365,6 +365,8 @@ def contains(
     ----------
     mesh : Mesh, trimesh.Trimesh, or (vertices, faces)
     points : (n, 3) float array-like
+        Or a ``dask.array`` of them: the result is then a lazy dask array, each
+        chunk of rows one call (the mesh sent once to the workers).
     method : {"auto", "parity", "winding_number"}, default "auto"
     beta : float, default 2.0
         ``"winding_number"``: the accuracy parameter of :func:`winding_number`.
@@ -415,6 +417,8 @@ def winding_number(mesh: Any, points: Any, *, beta: float = 2.0) -> np.ndarray:
     ----------
     mesh : Mesh, trimesh.Trimesh, or (vertices, faces)
     points : (n, 3) float array-like
+        Or a ``dask.array`` of them: the result is then a lazy dask array, each
+        chunk of rows one call (the mesh sent once to the workers).
     beta : float, default 2.0
         Larger is more accurate and slower; 0 sums every triangle exactly.
 

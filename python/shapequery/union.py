@@ -154,6 +154,8 @@ def union_distance(centers: ArrayLike, radii: ArrayLike, points: ArrayLike) -> n
     centers : (k, 3) array_like
     radii : (k,) array_like
     points : (q, 3) array_like
+        Or a ``dask.array`` of them: the result is then a lazy dask array, each
+        chunk of rows one call (the balls sent once to the workers).
 
     Returns
     -------
