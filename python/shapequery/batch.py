@@ -57,7 +57,10 @@ from ._errors import InvalidInputError
 from ._report import MEDIAL_NOISE, MEDIAL_SAMPLES
 from ._typing import BoxMethod
 
-__all__ = ["DEFAULT_QUERIES", "QUERIES", "batch", "batch_rows", "columns", "find_mesh_files"]
+__all__ = [
+    "DEFAULT_QUERIES", "QUERIES", "Progress", "TableWriter", "batch", "batch_rows", "columns",
+    "find_mesh_files", "local_cluster", "process_file", "read_table", "to_dataframe",
+]  # fmt: skip
 
 Query = Literal[
     "topology", "face_areas", "mass_properties", "convex_hull", "minimal_enclosing_ball",

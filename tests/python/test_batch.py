@@ -434,6 +434,8 @@ def test_empty_collection_gives_an_empty_table(tmp_path):
 
 
 UNEVEN = ((1, 499, 1, 1500, 999), (3,))
+# The dask-array tests need no data files: a closed genus-0 mesh built by conftest
+# (1280 triangles of unequal size, independent of shapequery.primitives).
 
 
 def _points(rng: np.random.Generator, mesh_vertices: np.ndarray) -> np.ndarray:
@@ -465,7 +467,7 @@ def _queries(mesh: sq.Mesh, rng: np.random.Generator):
 
 @pytest.mark.parametrize("scheduler", ["threads", "distributed"])
 def test_dask_arrays_equal_numpy(scheduler, client, fresh_rng):
-    mesh = conftest.load_data_mesh("trimesh/torus.STL").mesh()
+    mesh = sq.Mesh(*conftest.perturbed_icosphere(3))
     points = _points(fresh_rng, mesh.vertices)
     chunked = [da.from_array(points, chunks=UNEVEN),
                da.from_array(points, chunks=(700, 1))]  # columns split: rechunked whole
@@ -485,7 +487,7 @@ def test_dask_arrays_equal_numpy(scheduler, client, fresh_rng):
 
 def test_dask_array_geometry_is_scattered_to_every_worker(client):
     """With a default client the mesh is sent once to each worker, before any chunk runs."""
-    mesh = conftest.load_data_mesh("trimesh/torus.STL").mesh()
+    mesh = sq.Mesh(*conftest.perturbed_icosphere(3))
     points = np.random.default_rng(1).uniform(-3, 3, (2000, 3))
     with client.as_current():
         before = {k for keys in client.has_what().values() for k in keys}
@@ -499,7 +501,7 @@ def test_dask_array_geometry_is_scattered_to_every_worker(client):
 
 
 def test_dask_array_bad_points_are_named():
-    mesh = conftest.load_data_mesh("trimesh/torus.STL").mesh()
+    mesh = sq.Mesh(*conftest.perturbed_icosphere(3))
     with pytest.raises(sq.InvalidInputError,
                        match=r"points must have shape \(n, 3\), got \(10, 2\)"):
         sq.contains(mesh, da.zeros((10, 2), chunks=5))
