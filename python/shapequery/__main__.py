@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import sys
 from pathlib import Path
 from typing import Any
@@ -202,7 +203,6 @@ def _batch(args: Any) -> int:
         TableWriter,
         batch_rows,
         find_mesh_files,
-        local_cluster,
         missing_extra,
         query_error_types,
     )
@@ -216,7 +216,7 @@ def _batch(args: Any) -> int:
     try:
         files = find_mesh_files(args.inputs)
         writer = TableWriter(args.output, args.queries, resume=args.resume,
-                                 rows_per_part=args.rows_per_part)
+                             rows_per_part=args.rows_per_part)
     except (OSError, InvalidInputError) as exc:
         print(f"{name}: {exc}", file=sys.stderr)
         return 2
@@ -225,20 +225,15 @@ def _batch(args: Any) -> int:
     failures: Counter[str] = Counter()
     query_failures: Counter[str] = Counter()
     meter = None if args.quiet else Progress(len(todo), sys.stderr)
-    from distributed import Client
-
-    cluster = None
     interrupted = False
     done = 0
     try:
-        if args.scheduler:
-            client = Client(args.scheduler)
-        else:
-            cluster = local_cluster(args.workers, _memory_limit(args.memory_limit))
-            client = Client(cluster)
-        try:
-            for row in batch_rows(todo, client, queries=writer.queries,
-                                      obb_method=args.obb_method):
+        with contextlib.ExitStack() as stack:  # closed in reverse: client, then cluster
+            rows: Any = ()  # nothing left to do: no cluster is started
+            if todo:
+                rows = batch_rows(todo, _batch_client(args, stack), queries=writer.queries,
+                                  obb_method=args.obb_method)
+            for row in rows:
                 writer.add(row)
                 done += 1
                 if row["error"] is not None:
@@ -246,12 +241,11 @@ def _batch(args: Any) -> int:
                 query_failures.update(query_error_types(row["query_errors"]))
                 if meter:
                     meter.update(row)
-        finally:
-            client.close()
-            if cluster is not None:
-                cluster.close()
     except KeyboardInterrupt:
         interrupted = True
+    except OSError as exc:  # no scheduler at --scheduler
+        print(f"{name}: {exc}", file=sys.stderr)
+        return 2
     finally:
         writer.close()
         if meter:
@@ -270,8 +264,17 @@ def _batch(args: Any) -> int:
     return 0
 
 
-def _memory_limit(text: str) -> str | None:
-    return None if text.lower() in ("none", "0") else text
+def _batch_client(args: Any, stack: contextlib.ExitStack[Any]) -> Any:
+    """A client of the cluster at --scheduler, or of a new LocalCluster."""
+    from distributed import Client
+
+    from shapequery.batch import local_cluster
+
+    if args.scheduler:
+        return stack.enter_context(Client(args.scheduler))
+    limit = None if args.memory_limit.lower() in ("none", "0") else args.memory_limit
+    cluster = stack.enter_context(local_cluster(args.workers, limit))
+    return stack.enter_context(Client(cluster))
 
 
 if __name__ == "__main__":

@@ -363,6 +363,13 @@ def local_cluster(workers: int | None = None, memory_limit: str | float | None =
                             env=env)
 
 
+def _check_obb_method(obb_method: str) -> None:
+    from ._validate import choice
+    from .bounds import _BOX
+
+    choice(obb_method, "obb_method", _BOX)
+
+
 def batch_rows(
     paths: Iterable[str],
     client: Any,
@@ -379,11 +386,8 @@ def batch_rows(
     """
     from distributed import as_completed
 
-    from ._validate import choice
-    from .bounds import _BOX
-
     names = _query_names(queries)
-    choice(obb_method, "obb_method", _BOX)
+    _check_obb_method(obb_method)
     pending = iter(list(dict.fromkeys(os.fspath(p) for p in paths)))
     path_of: dict[str, str] = {}
 
@@ -471,6 +475,7 @@ def batch(
     """
     _require_extra()
     names = _query_names(queries)
+    _check_obb_method(obb_method)  # before a cluster is started
     files = find_mesh_files(paths)
     rows: list[dict[str, Any]] = []
     if not files:
@@ -478,18 +483,20 @@ def batch(
     stream = sys.stderr if progress is True else progress or None
     meter = Progress(len(files), stream) if stream else None
     own_cluster = local_cluster(workers, memory_limit) if client is None else None
+    own_client = None
     try:
         if own_cluster is not None:
             from distributed import Client
 
-            client = Client(own_cluster, set_as_default=False)
+            client = own_client = Client(own_cluster, set_as_default=False)
         for row in batch_rows(files, client, queries=names, obb_method=obb_method):
             rows.append(row)
             if meter:
                 meter.update(row)
     finally:
+        if own_client is not None:
+            own_client.close()
         if own_cluster is not None:
-            client.close()
             own_cluster.close()
         if meter:
             meter.close()
@@ -593,8 +600,6 @@ class TableWriter:
                     f"output {self.path} exists: pass --resume (resume=True) to skip the "
                     "files it holds, or remove it")
             self._read_existing()
-        elif not self.csv:
-            os.makedirs(self.path)
 
     def _read_existing(self) -> None:
         import pyarrow.parquet as pq
@@ -637,6 +642,7 @@ class TableWriter:
         else:
             import pyarrow.parquet as pq
 
+            os.makedirs(self.path, exist_ok=True)  # at the first part: a failed start leaves none
             while True:  # a name no earlier run used
                 name = f"part-{self.parts:06d}.parquet"
                 self.parts += 1
