@@ -465,6 +465,24 @@ def _queries(mesh: sq.Mesh, rng: np.random.Generator):
     }
 
 
+def test_a_mesh_pickles_as_it_was():
+    """What a scattered mesh goes through on its way to a worker: triangles and polygons
+    come back with equal arrays, read-only and checked again."""
+    import pickle
+
+    for vertices, faces in (conftest.perturbed_icosphere(1), conftest.cube_quads()):
+        mesh = sq.Mesh(vertices, faces)
+        back = pickle.loads(pickle.dumps(mesh))
+        assert back.is_triangle_mesh == mesh.is_triangle_mesh
+        for name in ("vertices", "offsets", "indices"):
+            np.testing.assert_array_equal(getattr(back, name), getattr(mesh, name))
+        assert not back.vertices.flags.writeable
+    tampered = pickle.dumps(sq.Mesh(*conftest.cube_quads())).replace(
+        np.float64(1.0).tobytes(), np.float64(np.nan).tobytes(), 1)
+    with pytest.raises(sq.InvalidInputError, match="not finite"):
+        pickle.loads(tampered)
+
+
 @pytest.mark.parametrize("scheduler", ["threads", "distributed"])
 def test_dask_arrays_equal_numpy(scheduler, client, fresh_rng):
     mesh = sq.Mesh(*conftest.perturbed_icosphere(3))
