@@ -9,6 +9,7 @@ import numpy as np
 
 from . import _core
 from ._mesh import as_mesh
+from ._dask import is_dask_array, map_point_chunks
 from ._typing import CentroidMethod, Closure, InsideMethod
 from ._validate import choice, points_array
 
@@ -364,6 +365,8 @@ def contains(
     ----------
     mesh : Mesh, trimesh.Trimesh, or (vertices, faces)
     points : (n, 3) float array-like
+        Or a ``dask.array`` of them: the result is then a lazy dask array, each
+        chunk of rows one call (the mesh sent once to the workers).
     method : {"auto", "parity", "winding_number"}, default "auto"
     beta : float, default 2.0
         ``"winding_number"``: the accuracy parameter of :func:`winding_number`.
@@ -386,6 +389,9 @@ def contains(
     """
     m = as_mesh(mesh)
     code = choice(method, "method", _INSIDE)
+    if is_dask_array(points):
+        _beta(beta)
+        return map_point_chunks(contains, m, points, "points", np.bool_, method=method, beta=beta)
     p = points_array(points, "points")
     inside = _core.contains(*m._core_args, p, code, _beta(beta))
     return inside.view(np.bool_)
@@ -411,6 +417,8 @@ def winding_number(mesh: Any, points: Any, *, beta: float = 2.0) -> np.ndarray:
     ----------
     mesh : Mesh, trimesh.Trimesh, or (vertices, faces)
     points : (n, 3) float array-like
+        Or a ``dask.array`` of them: the result is then a lazy dask array, each
+        chunk of rows one call (the mesh sent once to the workers).
     beta : float, default 2.0
         Larger is more accurate and slower; 0 sums every triangle exactly.
 
@@ -426,5 +434,8 @@ def winding_number(mesh: Any, points: Any, *, beta: float = 2.0) -> np.ndarray:
     [1.0, 0.0]
     """
     m = as_mesh(mesh)
+    if is_dask_array(points):
+        _beta(beta)
+        return map_point_chunks(winding_number, m, points, "points", np.float64, beta=beta)
     p = points_array(points, "points")
     return _core.winding_number(*m._core_args, p, _beta(beta))
