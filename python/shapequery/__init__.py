@@ -45,9 +45,10 @@ from .diagrams import (
 from .hull import ConvexHull, convex_hull, in_convex_hull
 from .io import load, save, save_balls, save_complex
 from .mass import Centroid, MassProperties, centroid, contains, mass_properties, winding_number
-from .medial import PolarBalls, Poles, inner_balls, polar_balls, poles, voronoi_balls
+from .medial import PolarBalls, inner_balls, polar_balls, voronoi_balls
+from .medial_axis import MedialAxis, medial_axis
 from .normals import face_areas, face_normals, vertex_normals
-from .pipeline import MedialAxis, medial_axis
+from .poles import Poles, poles
 from .sampling import SurfaceSamples, sample_surface
 from .topology import Topology, topology
 from .union import (

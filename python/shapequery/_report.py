@@ -241,7 +241,7 @@ def _medial_axis_section(mesh: Mesh, w: Callable[[str], Any], run: Callable[...,
     """The medial-axis pipeline on area-uniform samples of the surface: B_I against B_V
     (Amenta & Kolluri's Figure 1), and the power crust's topology against the input's."""
     from .medial import voronoi_balls
-    from .pipeline import medial_axis
+    from .medial_axis import medial_axis
     from .sampling import sample_surface
 
     w(f"Medial axis ({MEDIAL_SAMPLES} area-uniform surface samples, seed 0, noise "

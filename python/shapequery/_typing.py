@@ -2,19 +2,39 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any, Literal, Union
+from typing import TYPE_CHECKING, Any, Literal, Protocol, Union
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-if TYPE_CHECKING:
+if TYPE_CHECKING:  # trimesh stays optional: it is named here, never imported at run time
+    import trimesh
+
     from ._mesh import Mesh
 
 Float64Array = NDArray[np.float64]
 Int64Array = NDArray[np.int64]
+Int8Array = NDArray[np.int8]
+BoolArray = NDArray[np.bool_]
+#: An array of any dtype (a PLY property column, say).
+AnyArray = NDArray[Any]
 
-#: A Mesh, anything with ``.vertices`` and ``.faces`` (a trimesh.Trimesh), or a (vertices, faces) pair.
-MeshLike = Union["Mesh", Any, "tuple[ArrayLike, Any]"]
+
+class HasVerticesAndFaces(Protocol):
+    """Anything with ``.vertices`` (n, 3) and ``.faces`` (m, k) arrays."""
+
+    @property
+    def vertices(self) -> ArrayLike: ...
+
+    @property
+    def faces(self) -> ArrayLike: ...
+
+
+#: What :func:`shapequery.as_mesh` accepts: a Mesh, a trimesh.Trimesh or anything else with
+#: ``.vertices`` and ``.faces``, or a (vertices, faces) pair (faces (m, k) or ragged).
+MeshLike = Union[
+    "Mesh", "trimesh.Trimesh", HasVerticesAndFaces, "tuple[ArrayLike, ArrayLike]", "list[ArrayLike]"
+]
 
 Weighting = Literal["uniform", "area", "area_per_vertex", "angle"]
 BoundaryRule = Literal["gauss_bonnet", "ignore"]

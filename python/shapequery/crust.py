@@ -23,7 +23,7 @@ Poles no evidence reaches stay unlabeled (0).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Optional
+from typing import Any, Optional
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -32,11 +32,11 @@ from . import _core
 from ._errors import InvalidInputError
 from ._mesh import Mesh
 from ._shapes import SimplicialComplex
+from ._pole_labels import given_labels
 from ._validate import points_array
 from .diagrams import _threads
-
-if TYPE_CHECKING:
-    from .medial import Poles
+from .poles import Poles, check_poles
+from .poles import poles as compute_poles
 
 __all__ = ["PoleLabels", "PowerCrust", "label_poles", "power_crust"]
 
@@ -76,7 +76,7 @@ class PowerCrust:
         +1 inner, -1 outer, 0 unlabeled.
     confidence : (m,) float64
         See :class:`PoleLabels`; with ``mesh`` or ``normals``, that of
-        :func:`shapequery.medial.polar_balls`.
+        :func:`shapequery.polar_balls`.
     power_shape : SimplicialComplex
         The regular triangulation of the poles restricted to the inner poles,
         over ``poles.centers``: a simplified medial axis homotopy equivalent to
@@ -118,11 +118,8 @@ def _check_options(deep_intersection: float, box_margin: float) -> tuple[float, 
 
 
 def _poles_of(p: np.ndarray, poles: Any, threads: Optional[int]) -> Poles:  # noqa: UP007
-    from .medial import _check_poles
-    from .medial import poles as compute_poles
-
     # The same check as polar_balls: a Poles record of these very points.
-    return _check_poles(p, poles) if poles is not None else compute_poles(p, threads=threads)
+    return check_poles(p, poles) if poles is not None else compute_poles(p, threads=threads)
 
 
 def label_poles(
@@ -223,12 +220,10 @@ def power_crust(
     pl = _poles_of(p, poles, threads)
     labels: Optional[np.ndarray] = None  # noqa: UP007
     confidence: Optional[np.ndarray] = None  # noqa: UP007
-    if mesh is not None or normals is not None:
-        from .medial import polar_balls
-
-        balls = polar_balls(p, mesh=mesh, normals=normals, poles=pl, threads=threads)
-        labels = np.ascontiguousarray(balls.labels, dtype=np.int8)
-        confidence = balls.confidence
+    given = given_labels(pl, mesh, normals)
+    if given is not None:
+        labels = np.ascontiguousarray(given[0], dtype=np.int8)
+        confidence = given[1]
     d = _core.power_crust(p, *_canonical_poles(pl), labels, _threads(threads), deep, margin, True)
     k = d["power_shape"]
     shape = SimplicialComplex(np.asarray(pl.centers), k["vertices"], k["edges"],

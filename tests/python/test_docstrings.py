@@ -20,8 +20,9 @@ MODULES = [
     "shapequery.diagrams",
     "shapequery._shapes",
     "shapequery.sampling",
-    "shapequery.pipeline",
+    "shapequery.poles",
     "shapequery.medial",
+    "shapequery.medial_axis",
     "shapequery.union",
     "shapequery.crust",
 ]

@@ -4,6 +4,7 @@ oracles are the shapes' known medial axes and topology, and the files read back.
 
 from __future__ import annotations
 
+import importlib
 import io
 import os
 import re
@@ -14,8 +15,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 import shapequery as sq
-import shapequery.pipeline as pipeline
 from conftest import load_data_mesh
+
+# the module (shapequery.medial_axis, the attribute, is the function)
+medial_axis_module = importlib.import_module("shapequery.medial_axis")
 
 
 def sphere_samples(n: int, seed: int = 0, noise: float = 1e-4) -> np.ndarray:
@@ -127,14 +130,14 @@ def test_save_writes_files_that_read_back(sphere, tmp_path) -> None:
 
 
 def test_progress_lines(monkeypatch) -> None:
-    monkeypatch.setattr(pipeline, "PROGRESS_AFTER", 0.0)
+    monkeypatch.setattr(medial_axis_module, "PROGRESS_AFTER", 0.0)
     stream = io.StringIO()
     sq.medial_axis(sphere_samples(3000), progress=stream)
     text = stream.getvalue()
     for stage in ("[1/4] poles", "[2/4] power_crust", "[4/4] dual_shape"):
         assert stage in text
     assert "done in" in text
-    monkeypatch.setattr(pipeline, "PROGRESS_AFTER", 1.0)
+    monkeypatch.setattr(medial_axis_module, "PROGRESS_AFTER", 1.0)
     quiet = io.StringIO()
     sq.medial_axis(sphere_samples(200), progress=quiet)  # fast stages print nothing
     assert quiet.getvalue() == ""

@@ -23,6 +23,12 @@ from ._mesh import Mesh
 from ._shapes import Balls, SimplicialComplex
 from ._typing import MeshLike
 from ._validate import points_array
+from .crust import power_crust
+from .io import save, save_balls, save_complex
+from .poles import Poles
+from .poles import poles as compute_poles
+from .topology import topology
+from .union import dual_shape
 
 __all__ = ["MedialAxis", "medial_axis"]
 
@@ -63,7 +69,7 @@ class MedialAxis:
     """
 
     points: np.ndarray
-    poles: Any
+    poles: Poles
     labels: np.ndarray
     confidence: np.ndarray
     label_method: str
@@ -83,8 +89,6 @@ class MedialAxis:
 
         Shared by ``shapequery medial-axis`` and ``shapequery report``.
         """
-        from .topology import topology
-
         labels = self.labels
         t = topology(self.crust)
         genus = t.genus if t.genus is not None else "undefined"
@@ -116,8 +120,6 @@ class MedialAxis:
         dict of str to str
             File kind -> path written.
         """
-        from .io import save, save_balls, save_complex
-
         os.makedirs(outdir, exist_ok=True)
         paths = {k: os.path.join(os.fspath(outdir), f"{k}.ply")
                  for k in ("inner_balls", "poles", "power_shape", "dual_shape", "crust")}
@@ -178,10 +180,6 @@ def medial_axis(
     >>> ma.dual_shape.euler_characteristic, sq.topology(ma.crust).genus   # a solid torus
     (0, 1)
     """
-    from .crust import power_crust
-    from .medial import poles as compute_poles
-    from .union import dual_shape
-
     samples = points_array(points, "points")
     stream: TextIO | None = None
     if progress is True:

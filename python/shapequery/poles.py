@@ -1,0 +1,168 @@
+"""Poles of a surface sample (Amenta & Bern): :func:`poles`, the :class:`Poles` record.
+
+The poles of a sample ``s`` are the two vertices of its Voronoi cell farthest
+from it, one on either side of the surface; their Voronoi balls (centre the
+pole, radius the distance to ``s``) are the polar balls (:mod:`shapequery.medial`).
+
+Convex-hull samples have unbounded Voronoi cells. As in the paper, the samples
+are enclosed in a large cube (centred on their bounding box, half-side
+``box_scale`` times its diagonal) whose 8 corners join the Delaunay
+triangulation: every Voronoi cell of a sample is then bounded, and the poles
+that stand in for poles at infinity (Voronoi vertices of cells with a corner)
+are marked ``from_box``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Optional
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from . import _core
+from ._errors import InvalidInputError
+from ._shapes import Balls
+from ._validate import points_array
+from .diagrams import _threads
+
+__all__ = ["Poles", "check_poles", "poles"]
+
+
+@dataclass(frozen=True)
+class Poles:
+    """The poles of ``n`` samples.
+
+    A Voronoi vertex can be a pole of several samples: each is stored once.
+
+    Attributes
+    ----------
+    centers : (m, 3) float64
+        Pole centres (Voronoi vertices = Delaunay circumcentres).
+    radii : (m,) float64
+        Polar radii: the distance from the centre to the samples whose Voronoi
+        cell it is a vertex of.
+    sample_poles : (n, 2) int64
+        The first and second pole of each sample, as indices into ``centers``.
+    from_box : (m,) bool
+        True for a Voronoi vertex of a cell with a corner of the enclosing
+        cube: it stands in for a pole at infinity of a convex-hull sample.
+    points : (n, 3) float64
+        The samples.
+    """
+
+    centers: np.ndarray
+    radii: np.ndarray
+    sample_poles: np.ndarray
+    from_box: np.ndarray
+    points: np.ndarray
+
+    def __len__(self) -> int:
+        return int(self.radii.shape[0])
+
+    @property
+    def first(self) -> np.ndarray:
+        """(n, 3) float64: each sample's first pole (its farthest Voronoi vertex)."""
+        return self.centers[self.sample_poles[:, 0]]
+
+    @property
+    def second(self) -> np.ndarray:
+        """(n, 3) float64: each sample's second pole (the farthest on the other side)."""
+        return self.centers[self.sample_poles[:, 1]]
+
+    @property
+    def first_radius(self) -> np.ndarray:
+        """(n,) float64: the radius of each sample's first polar ball."""
+        return self.radii[self.sample_poles[:, 0]]
+
+    @property
+    def second_radius(self) -> np.ndarray:
+        """(n,) float64: the radius of each sample's second polar ball."""
+        return self.radii[self.sample_poles[:, 1]]
+
+    @property
+    def owner(self) -> np.ndarray:
+        """(m,) int64: for each pole, the smallest index of a sample it is a pole of
+        (``sample_poles`` lists them all)."""
+        n = len(self.sample_poles)
+        owner = np.full(len(self), n, dtype=np.int64)
+        samples = np.repeat(np.arange(n, dtype=np.int64), 2)
+        np.minimum.at(owner, self.sample_poles.reshape(-1), samples)
+        return owner
+
+    @property
+    def balls(self) -> Balls:
+        """All polar balls."""
+        return Balls(self.centers, self.radii)
+
+
+def poles(points: ArrayLike, *, threads: Optional[int] = None,  # noqa: UP007
+          box_scale: float = 2.0) -> Poles:
+    """The two poles of every sample of a surface (the Amenta-Bern rule).
+
+    The 3-D Delaunay triangulation of the samples plus the 8 corners of an
+    enclosing cube, then one pass over its cells that computes every
+    circumcentre once: the first pole of a sample ``s`` is the farthest vertex
+    ``p1`` of its Voronoi cell, the second the farthest vertex ``v`` with
+    ``(v - s) . (p1 - s) < 0``.
+
+    Parameters
+    ----------
+    points : (n, 3) array_like
+        Samples of a surface, n >= 5, pairwise distinct, not coplanar. A
+        little noise is welcome: points exactly on one sphere are a degenerate
+        Delaunay input (the answer stays right, but CGAL falls back to exact
+        arithmetic and runs several times slower).
+    threads : int, optional
+        As for :func:`delaunay`.
+    box_scale : float, default 2.0
+        Half-side of the enclosing cube in units of the diagonal of the
+        samples' bounding box (>= 1).
+
+    Returns
+    -------
+    Poles
+
+    Raises
+    ------
+    InvalidInputError
+        Fewer than 5 samples, a non-finite coordinate, or two equal samples
+        (both indices named).
+    DegenerateInputError
+        The samples do not span space (the rank is named).
+
+    Examples
+    --------
+    >>> import numpy as np, shapequery as sq
+    >>> g = np.random.default_rng(0).normal(size=(2000, 3))
+    >>> s = g / np.linalg.norm(g, axis=1, keepdims=True)   # the unit sphere
+    >>> p = sq.poles(s)
+    >>> # a convex surface: every first pole stands in for infinity, every second
+    >>> # pole is (up to rounding) the centre, at distance 1
+    >>> bool(p.from_box[p.sample_poles[:, 0]].all()), bool(np.abs(p.second_radius - 1).max() < 1e-6)
+    (True, True)
+    """
+    p = points_array(points, "points")
+    scale = float(box_scale)
+    if not math.isfinite(scale) or scale < 1:
+        raise InvalidInputError(f"box_scale must be a finite number >= 1, got {box_scale!r}")
+    d = _core.poles(p, _threads(threads), scale)
+    return Poles(centers=d["centers"], radii=d["radii"], sample_poles=d["sample_poles"],
+                 from_box=d["from_box"].view(np.bool_), points=p)
+
+
+def check_poles(p: np.ndarray, value: Any) -> Poles:
+    """``value`` if it is a Poles record of the samples ``p``, else InvalidInputError."""
+    if not isinstance(value, Poles):
+        raise InvalidInputError(f"poles must be a Poles record, got {type(value).__name__}")
+    if value.sample_poles.shape != (len(p), 2):
+        raise InvalidInputError(
+            f"poles are of {value.sample_poles.shape[0]} samples, but points has {len(p)} rows")
+    bad = np.flatnonzero(~np.isfinite(p).all(axis=1))
+    if bad.size:  # named before the comparison below, which NaN would fail
+        raise InvalidInputError(f"points[{int(bad[0])}] is not finite: {tuple(p[bad[0]])}")
+    if value.points is not p and not np.array_equal(value.points, p):
+        raise InvalidInputError("poles were computed for other points than these")
+    return value
+
