@@ -13,7 +13,8 @@ MODULES = [
     "shapequery.curvature",
     "shapequery.topology",
     "shapequery.primitives",
-    "shapequery.io",
+    "shapequery.io.read",
+    "shapequery.io.write",
     "shapequery.mass",
     "shapequery.hull",
     "shapequery.bounds",
@@ -33,5 +34,5 @@ def test_docstring_examples(name: str) -> None:
     module = importlib.import_module(name)
     result = doctest.testmod(module, optionflags=doctest.NORMALIZE_WHITESPACE)
     assert result.failed == 0
-    if name not in ("shapequery._mesh", "shapequery.primitives", "shapequery.io"):
+    if name not in ("shapequery._mesh", "shapequery.primitives"):
         assert result.attempted > 0, f"{name} has no examples"

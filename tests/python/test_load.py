@@ -1,4 +1,4 @@
-"""shapequery.load: OBJ, OFF, PLY and STL read as they are (python/shapequery/io.py).
+"""shapequery.load: OBJ, OFF, PLY and STL read as they are (python/shapequery/io/).
 
 Oracles, each independent of the reader under test:
 * MANIFEST.md of the shared test meshes: vertex and face counts, face-size histograms;
@@ -585,6 +585,124 @@ def test_stl_ascii_round_trip(tmp_path):
     path = write(tmp_path, "t.STL", "\n".join(lines) + "\n")
     vertices, faces = merged(triangles)
     assert_mesh(sq.load(path), vertices, faces)
+
+
+@pytest.mark.parametrize("name", STL_FILES)
+def test_stl_matches_trimesh_merged(mesh_dir, loaded, name):
+    """trimesh's own merge (process=True, positions rounded to 1e-8) finds as many
+    vertices, at the same positions, and the same triangles over them."""
+    theirs = quiet_trimesh(mesh_dir / name, process=True)
+    mesh = loaded(name)
+    assert mesh.n_vertices == len(theirs.vertices)
+    ours_sorted = sort_rows(mesh.vertices)
+    np.testing.assert_allclose(ours_sorted, sort_rows(theirs.vertices), rtol=0, atol=1e-7)
+    # the same triangles, as sets of positions (trimesh may drop none: process=True
+    # removes only degenerate and duplicate faces, which these files do not have)
+    assert mesh.n_faces == len(theirs.faces)
+    ours_corners = np.sort(mesh.vertices[mesh.indices.reshape(-1, 3)].reshape(-1, 9), axis=0)
+    theirs_corners = np.sort(theirs.vertices[theirs.faces].reshape(-1, 9), axis=0)
+    np.testing.assert_allclose(ours_corners, theirs_corners, rtol=0, atol=1e-7)
+
+
+@pytest.mark.parametrize("name", STL_FILES)
+def test_stl_binary_and_ascii_exports_read_back(mesh_dir, loaded, tmp_path, name):
+    """The same triangles written by trimesh as binary and as ASCII STL read back to
+    the same mesh (trimesh writes float32 corners; ASCII with enough digits to round trip)."""
+    trimesh = pytest.importorskip("trimesh")
+    mesh = loaded(name)
+    tm = trimesh.Trimesh(mesh.vertices, mesh.indices.reshape(-1, 3), process=False)
+    binary = write(tmp_path, "b.stl", trimesh.exchange.stl.export_stl(tm))
+    text = write(tmp_path, "a.stl", trimesh.exchange.stl.export_stl_ascii(tm))
+    corners = mesh.vertices[mesh.indices.reshape(-1, 3)]
+    for path, expected in ((binary, corners.astype(np.float32)), (text, corners)):
+        again = sq.load(path)
+        np.testing.assert_array_equal(again.vertices[again.indices.reshape(-1, 3)], expected)
+
+
+def sort_rows(a: np.ndarray) -> np.ndarray:
+    return a[np.lexsort(a.T[::-1])]
+
+
+def binary_stl(triangles: np.ndarray, header: bytes = b"") -> bytes:
+    record = np.dtype([("normal", "<f4", (3,)), ("corners", "<f4", (3, 3)), ("attr", "<u2")])
+    rows = np.zeros(len(triangles), record)
+    rows["corners"] = triangles
+    return header.ljust(80, b" ") + struct.pack("<I", len(rows)) + rows.tobytes()
+
+
+def ascii_stl(triangles) -> str:
+    lines = ["solid t"]
+    for t in triangles:
+        lines += ["facet normal 0 0 0", "outer loop"]
+        lines += ["vertex " + " ".join(str(x) for x in c) for c in t]
+        lines += ["endloop", "endfacet"]
+    return "\n".join(lines + ["endsolid t"]) + "\n"
+
+
+ASCII_TRI = ascii_stl([[[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 0, 0], [0, 1, 0], [0, 0, 1]]])
+
+
+def test_stl_ascii_keywords_any_case_crlf_and_empty_solids(tmp_path):
+    upper = ASCII_TRI.upper().replace("\n", "\r\n")
+    assert_mesh(sq.load(write(tmp_path, "u.stl", upper)),
+                [0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1], [[0, 1, 2], [0, 2, 3]])
+    empty = sq.load(write(tmp_path, "e.stl", "solid nothing\nendsolid nothing\n"))
+    assert empty.n_vertices == 0 and empty.n_faces == 0
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        (ASCII_TRI.replace("endloop", "vertex 5 5 5\nendloop", 1),
+         r"bad\.stl: line 7: facet 0: expected 'endloop', found 'vertex' \(a facet has 3"),
+        (ASCII_TRI.replace("vertex 0 1 0\nendloop", "endloop", 1),
+         r"line 6: facet 0: expected 'vertex', found 'endloop'"),
+        (ASCII_TRI.replace("vertex 1 0 0", "vertex 1 0", 1),
+         r"line 5: a vertex needs 3 coordinates, found 2"),
+        (ASCII_TRI.replace("vertex 1 0 0", "vertex 1 zero 0", 1),
+         r"line 5: cannot parse vertex '1 zero 0'"),
+        (ASCII_TRI.replace("vertex 0 0 1", "vertex 0 nan 1", 1),
+         r"line 13: corner 2 of triangle 1 is not finite: \(0\.0, nan, 1\.0\)"),
+        (ASCII_TRI.replace("outer loop", "outer", 1).replace("facet normal", "facet", 1)
+         .replace("endfacet", "", 1), r"line 9: facet 0: expected 'endfacet', found 'facet'"),
+        (ASCII_TRI[: ASCII_TRI.index("endsolid")], r"the file ends early \(truncated\): no"),
+        (ASCII_TRI[: ASCII_TRI.index("vertex 0 1 0")], r"line 5: the file ends early"),
+        (ASCII_TRI.replace("endsolid t", "endsolid t\nendsolid t"),
+         r"line 17: 'endsolid' without 'solid'"),
+        (ASCII_TRI.replace("endsolid t", "facet normal 0 0 0\nendsolid t"),
+         r"line 16: facet 2 ends before its 'outer'"),
+        (ASCII_TRI + "vertex 0 0 0\n", r"line 17: 'vertex' outside a solid"),
+        (ASCII_TRI.replace("endsolid t", "solid u"), r"line 16: 'solid' inside a solid"),
+        ("solid\n", r"the file ends early \(truncated\): no 'endsolid'"),
+        ("", r"bad\.stl: not an STL file: 0 bytes, fewer than the 84"),
+    ],
+)
+def test_malformed_ascii_stl(tmp_path, text, message):
+    with pytest.raises(InvalidInputError, match=message):
+        sq.load(write(tmp_path, "bad.stl", text))
+
+
+def test_malformed_binary_stl(tmp_path):
+    triangles = stl_triangles()  # 6 triangles: 84 + 300 bytes
+    good = binary_stl(triangles)
+    for data, message in [
+        (good[:-1], r"cut\.stl: triangle 5: the binary STL is truncated: the header declares "
+                    r"6 triangles \(84 \+ 50 \* 6 = 384 bytes\), the file has 383 bytes"),
+        (good[:84 + 120], r"triangle 2: the binary STL is truncated"),
+        (binary_stl(triangles, b"solid but binary")[:-7], r"triangle 5: the binary STL is trunc"),
+        (good[:83], r"not an STL file: 83 bytes, fewer than the 84"),
+        (good + b"\0", r"the binary STL is longer than its triangles: the header declares 6"),
+        (b"x" * 80 + struct.pack("<I", 1) + b"y" * 60,
+         r"longer than its triangles: the header declares 1 triangles \(84 \+ 50 \* 1 = 134 "
+         r"bytes\), the file has 144 bytes"),
+    ]:
+        with pytest.raises(InvalidInputError, match=message):
+            sq.load(write(tmp_path, "cut.stl", data))
+    bad = triangles.copy()
+    bad[4, 1, 2] = np.inf
+    with pytest.raises(InvalidInputError,
+                       match=r"cut\.stl: corner 1 of triangle 4 is not finite: \(.*inf\)"):
+        sq.load(write(tmp_path, "cut.stl", binary_stl(bad)))
 
 
 # ---------------------------------------------------------------- paths and formats

@@ -1,0 +1,291 @@
+"""What the readers and writers share: error messages, text tokenising, face checks."""
+
+from __future__ import annotations
+
+import os
+import re
+import warnings
+from collections.abc import Callable
+from typing import Union
+
+import numpy as np
+
+from .._errors import InvalidInputError
+
+PathLike = Union[str, "os.PathLike[str]"]
+#: What every reader returns: vertices (n, 3) float64, offsets (m + 1,), indices (k,) int64.
+Arrays = tuple[np.ndarray, np.ndarray, np.ndarray]
+
+
+def file_path(path: PathLike) -> str:
+    """``path`` as a str; TypeError for anything but a str or os.PathLike."""
+    if not isinstance(path, (str, os.PathLike)):
+        raise TypeError(f"path must be a str or os.PathLike, got {type(path).__name__}")
+    return os.fsdecode(os.fspath(path))
+
+
+def resolve_format(path: str, file_format: str | None, formats: tuple[str, ...],
+                   verb: str) -> str:
+    """The format to ``verb`` ("read" or "write"): ``file_format`` if given, else the
+    extension; InvalidInputError naming ``formats`` when it is not one of them."""
+    supported = ", ".join(formats)
+    if file_format is not None:
+        fmt = file_format.lower().lstrip(".") if isinstance(file_format, str) else None
+        if fmt not in formats:
+            raise InvalidInputError(
+                f"file_format must be one of {supported} or None, got {file_format!r}"
+            )
+        return fmt
+    ext = os.path.splitext(path)[1].lower().lstrip(".")
+    if ext not in formats:
+        shown = f"extension '.{ext}'" if ext else "no extension"
+        raise InvalidInputError(
+            f"{path}: cannot {verb} a file with {shown}; supported formats: {supported} "
+            "(file_format= overrides the extension)"
+        )
+    return ext
+
+
+def error(
+    path: str, where: str, message: str, kind: type = InvalidInputError
+) -> InvalidInputError:
+    return kind(f"{path}: {where}: {message}" if where else f"{path}: {message}")
+
+
+def line_of(data: bytes, pos: int) -> int:
+    """1-based number of the line holding byte ``pos``."""
+    return data.count(b"\n", 0, pos) + 1
+
+
+def normalize_text(data: bytes) -> bytes:
+    """LF line ends and no ``#`` comments (each runs to the end of its line)."""
+    if b"\r" in data:
+        data = data.replace(b"\r\n", b"\n").replace(b"\r", b"\n")
+    if b"#" in data:
+        data = re.sub(rb"#[^\n]*", b"", data)
+    return data
+
+
+def content_lines(data: bytes, first_line: int = 1) -> list:
+    """(line number, text) of every line that is not blank."""
+    return [
+        (i, ln) for i, ln in enumerate(data.split(b"\n"), first_line) if ln and not ln.isspace()
+    ]
+
+
+def token_counts(text: bytes, n_lines: int) -> np.ndarray:
+    """The number of whitespace-separated tokens on each of the lines of ``text``."""
+    a = np.frombuffer(text, dtype=np.uint8)
+    space = (a == 32) | ((a >= 9) & (a <= 13))
+    starts = ~space
+    starts[1:] &= space[:-1]
+    line = np.searchsorted(np.flatnonzero(a == 10), np.flatnonzero(starts))
+    return np.bincount(line, minlength=n_lines).astype(np.int64)
+
+
+def parse_tokens(tokens: list, dtype: type) -> np.ndarray:
+    """Byte-string tokens as numbers (ValueError for a bad one)."""
+    if not tokens:
+        return np.empty(0, dtype=dtype)
+    return np.array(tokens, dtype=bytes).astype(dtype)
+
+
+def _fromstring_raises() -> bool:
+    """Whether np.fromstring raises at a bad token (recent numpy) or warns and stops."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        try:
+            np.fromstring(b"1 x", dtype=np.float64, sep=" ")
+        except ValueError:
+            return True
+    return False
+
+
+_FROMSTRING_RAISES = _fromstring_raises()
+
+
+def _fromstring(text: bytes, dtype: type) -> np.ndarray | None:
+    """numpy's C parser (5-10x faster than splitting), or None if it stops at a bad token."""
+    try:
+        if _FROMSTRING_RAISES:  # no warning filters to touch (they are process-wide)
+            return np.fromstring(text, dtype=dtype, sep=" ")
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            values: np.ndarray = np.fromstring(text, dtype=dtype, sep=" ")
+        return None if caught else values
+    except ValueError:
+        return None
+
+
+def parse_text(text: bytes, count: int, dtype: type) -> np.ndarray:
+    """The ``count`` whitespace-separated numbers of ``text``; ValueError for anything else."""
+    if count:
+        values = _fromstring(text, dtype)
+        if values is not None and values.size == count:
+            return values
+    tokens = text.split()
+    if len(tokens) != count:
+        raise ValueError(f"expected {count} numbers, found {len(tokens)} fields")
+    return parse_tokens(tokens, dtype)
+
+
+def first_bad(tokens: list, convert: type) -> int:
+    for i, token in enumerate(tokens):
+        try:
+            convert(token)
+        except ValueError:
+            return i
+    return -1
+
+
+def csr(sizes: np.ndarray) -> np.ndarray:
+    offsets = np.zeros(len(sizes) + 1, dtype=np.int64)
+    np.cumsum(sizes, out=offsets[1:])
+    return offsets
+
+
+def face_of(offsets: np.ndarray, position: int) -> int:
+    """The face holding ``indices[position]``."""
+    return int(np.searchsorted(offsets, position, side="right")) - 1
+
+
+def check_faces(
+    path: str,
+    offsets: np.ndarray,
+    indices: np.ndarray,
+    n_vertices: int,
+    where: Callable[[int], str],
+    as_written: np.ndarray | None = None,
+) -> None:
+    """Raise for the first face of < 3 vertices or with an index outside [0, n).
+
+    ``as_written``: the indices as the file writes them (OBJ: 1-based or negative), for
+    the message.
+    """
+    check_sizes(path, np.diff(offsets), where)
+    bad = np.flatnonzero((indices < 0) | (indices >= n_vertices))
+    if bad.size:
+        j = int(bad[0])
+        k = face_of(offsets, j)
+        if as_written is None:
+            index, valid = int(indices[j]), f"0..{n_vertices - 1}"
+        else:
+            index, valid = int(as_written[j]), f"1..{n_vertices} or -1..-{n_vertices} (relative)"
+        raise error(
+            path,
+            where(k),
+            f"face {k} refers to vertex {index}, but the file has {n_vertices} vertices "
+            f"(valid: {valid})",
+        )
+
+
+def check_sizes(path: str, sizes: np.ndarray, where: Callable[[int], str]) -> None:
+    small = np.flatnonzero(sizes < 3)
+    if small.size:
+        k = int(small[0])
+        raise error(path, where(k), f"face {k} has {int(sizes[k])} vertices (at least 3 needed)")
+
+
+class LayoutError(InvalidInputError):
+    """The data does not have the one-element-per-line layout (OFF may use another)."""
+
+
+class Rows:
+    """Text rows, one element per line; the tokens of all rows parsed at once."""
+
+    def __init__(self, path: str, rows: list, floats: bool) -> None:
+        self.path, self.rows = path, rows
+        text = b"\n".join(ln for _, ln in rows)
+        self.counts = token_counts(text, len(rows))
+        self.first = csr(self.counts)[:-1]  # index of each row's first token
+        for dtype in (np.float64,) if floats else (np.int64, np.float64):
+            try:
+                self.values = parse_text(text, int(self.counts.sum()), dtype)
+                break
+            except ValueError:
+                pass
+        else:
+            tokens = text.split()
+            j = first_bad(tokens, float)
+            row = int(np.searchsorted(np.cumsum(self.counts), j, side="right"))
+            raise error(path, self.where(row), f"cannot parse {tokens[j].decode()!r}")
+
+    def where(self, k: int) -> str:
+        return f"line {self.rows[k][0]}"
+
+    def columns(self, columns: list, what: str) -> np.ndarray:
+        """Columns of a table whose rows have at least ``max(columns) + 1`` fields."""
+        short = np.flatnonzero(self.counts <= max(columns))
+        if short.size:
+            k = int(short[0])
+            raise LayoutError(
+                f"{self.path}: {self.where(k)}: {what} {k} has {int(self.counts[k])} fields, "
+                f"expected at least {max(columns) + 1}"
+            )
+        return self.values[self.first[:, None] + np.asarray(columns)].astype(np.float64)
+
+    def lists(self, column: int, trailing: int | None) -> tuple:
+        """The list ``n v_1 .. v_n`` at ``column`` of every row, as CSR (offsets, values).
+
+        ``trailing``: the exact number of fields after the list, or None for any.
+        """
+        short = np.flatnonzero(self.counts <= column)
+        if short.size:
+            k = int(short[0])
+            raise LayoutError(
+                f"{self.path}: {self.where(k)}: face {k} has {int(self.counts[k])} fields, "
+                f"expected the list at field {column + 1}"
+            )
+        sizes = self.values[self.first + column]
+        self._integers(sizes, lambda k: k, "a list length")
+        sizes = sizes.astype(np.int64)
+        check_sizes(self.path, sizes, self.where)
+        needed = column + 1 + sizes + (trailing or 0)
+        bad = np.flatnonzero(
+            self.counts != needed if trailing is not None else self.counts < needed
+        )
+        if bad.size:
+            k = int(bad[0])
+            raise LayoutError(
+                f"{self.path}: {self.where(k)}: face {k} lists {int(sizes[k])} vertices, so "
+                f"{'' if trailing is None else 'exactly '}{int(needed[k])} fields are "
+                f"expected, found {int(self.counts[k])}"
+            )
+        offsets = csr(sizes)
+        values = self.values[np.repeat(self.first + column + 1 - offsets[:-1], sizes)
+                             + np.arange(offsets[-1])]  # fmt: skip
+        self._integers(values, lambda j: face_of(offsets, j), "a vertex index")
+        return offsets, values.astype(np.int64)
+
+    def _integers(self, values: np.ndarray, row: Callable[[int], int], what: str) -> None:
+        if values.dtype.kind == "f":
+            bad = np.flatnonzero(values != np.floor(values))
+            if bad.size:
+                k = row(int(bad[0]))
+                raise error(self.path, self.where(k), f"{what} must be an integer")
+
+
+def format_rows(columns: list) -> bytes:
+    """ASCII rows, one per element, floats with 17 significant digits (exact round trip)."""
+    if not columns or not len(columns[0]):
+        return b""
+    parts = []
+    for c in columns:
+        fmt = "%.17g" if c.dtype.kind == "f" else "%d"
+        parts.append(np.char.mod(fmt, c))
+    rows = parts[0]
+    for p in parts[1:]:
+        rows = np.char.add(np.char.add(rows, " "), p)
+    return ("\n".join(rows.tolist()) + "\n").encode()
+
+
+def face_lines(offsets: np.ndarray, indices: np.ndarray) -> bytes:
+    sizes = np.diff(offsets)
+    if not len(sizes):
+        return b""
+    if sizes.min() == sizes.max():
+        k = int(sizes[0])
+        table = np.column_stack([np.full(len(sizes), k), indices.reshape(-1, k)])
+        return format_rows([table[:, j] for j in range(k + 1)])
+    text = (" ".join(map(str, face)) for face in np.split(indices, offsets[1:-1]))
+    return ("\n".join(f"{s} {t}" for s, t in zip(sizes.tolist(), text)) + "\n").encode()
