@@ -23,7 +23,7 @@ python -m pip install -q --upgrade pip >/dev/null 2>&1 || true
 python -m pip install -q ".[test]"
 
 echo "== mypy"
-python -m mypy python/shapequery --ignore-missing-imports
+python -m mypy python/shapequery
 
 echo "== pytest"
 python -m pytest tests/python -q -p no:cacheprovider

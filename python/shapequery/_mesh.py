@@ -2,18 +2,23 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _core
 from ._errors import InvalidInputError
+from ._typing import AnyArray, Float64Array, HasVerticesAndFaces, Int64Array, MeshLike
 from ._validate import faces_to_arrays, float_array, index_array
+
+if TYPE_CHECKING:
+    import trimesh
 
 __all__ = ["Mesh", "as_mesh"]
 
 
-def _frozen(array: np.ndarray) -> np.ndarray:
+def _frozen(array: AnyArray) -> AnyArray:
     # A read-only view: the caller's array keeps its own flags, nothing is copied.
     view = array.view()
     view.flags.writeable = False
@@ -50,16 +55,16 @@ class Mesh:
     """
 
     __slots__ = ("_vertices", "_offsets", "_indices")
-    _vertices: np.ndarray
-    _offsets: np.ndarray | None
-    _indices: np.ndarray
+    _vertices: Float64Array
+    _offsets: Int64Array | None
+    _indices: Int64Array
 
-    def __init__(self, vertices: Any, faces: Any) -> None:
+    def __init__(self, vertices: ArrayLike, faces: ArrayLike) -> None:
         offsets, indices = faces_to_arrays(faces)
         self._init(float_array(vertices, "vertices"), offsets, indices)
 
     @classmethod
-    def from_csr(cls, vertices: Any, offsets: Any, indices: Any) -> Mesh:
+    def from_csr(cls, vertices: ArrayLike, offsets: ArrayLike, indices: ArrayLike) -> Mesh:
         """A polygon mesh from CSR arrays: face f is ``indices[offsets[f]:offsets[f + 1]]``."""
         mesh = cls.__new__(cls)
         offsets = index_array(offsets, "offsets", ndim=1)
@@ -74,7 +79,7 @@ class Mesh:
         return mesh
 
     @classmethod
-    def from_trimesh(cls, mesh: Any) -> Mesh:
+    def from_trimesh(cls, mesh: HasVerticesAndFaces | trimesh.Trimesh) -> Mesh:
         """A mesh over a ``trimesh.Trimesh``'s vertices and faces (no copy when canonical)."""
         try:
             vertices, faces = mesh.vertices, mesh.faces
@@ -84,7 +89,9 @@ class Mesh:
             ) from None
         return cls(np.asarray(vertices), np.asarray(faces))
 
-    def _init(self, vertices: np.ndarray, offsets: np.ndarray | None, indices: np.ndarray) -> None:
+    def _init(
+        self, vertices: Float64Array, offsets: Int64Array | None, indices: Int64Array
+    ) -> None:
         if offsets is not None and offsets[0] == 0:
             sizes = np.diff(offsets)
             if sizes.size == 0 or (sizes.min() == 3 and sizes.max() == 3):
@@ -98,7 +105,7 @@ class Mesh:
         raise AttributeError("Mesh is immutable")
 
     @property
-    def vertices(self) -> np.ndarray:
+    def vertices(self) -> Float64Array:
         """(n, 3) float64, read-only."""
         return self._vertices
 
@@ -118,26 +125,26 @@ class Mesh:
         return int(self._offsets.shape[0] - 1)
 
     @property
-    def offsets(self) -> np.ndarray:
+    def offsets(self) -> Int64Array:
         """(m + 1,) int64: face f is ``indices[offsets[f]:offsets[f + 1]]``."""
         if self._offsets is None:
             return np.arange(0, 3 * self.n_faces + 1, 3, dtype=np.int64)
         return self._offsets
 
     @property
-    def indices(self) -> np.ndarray:
+    def indices(self) -> Int64Array:
         """All faces' vertex indices, concatenated: (sum of face sizes,) int64."""
         return self._indices.reshape(-1)
 
     @property
-    def face_sizes(self) -> np.ndarray:
+    def face_sizes(self) -> Int64Array:
         """(m,) int64: the number of vertices of every face."""
         if self._offsets is None:
             return np.full(self.n_faces, 3, dtype=np.int64)
         return np.diff(self._offsets)
 
     @property
-    def triangles(self) -> np.ndarray:
+    def triangles(self) -> Int64Array:
         """(m, 3) int64 faces of a triangle mesh; raises for a polygon mesh."""
         if self._offsets is not None:
             raise InvalidInputError(
@@ -146,14 +153,14 @@ class Mesh:
         return self._indices
 
     @property
-    def faces(self) -> np.ndarray | list[np.ndarray]:
+    def faces(self) -> Int64Array | list[Int64Array]:
         """(m, 3) int64 for a triangle mesh, else a list of one index array per face."""
         if self._offsets is None:
             return self._indices
         return np.split(self._indices, self._offsets[1:-1])
 
     @property
-    def _core_args(self) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]:
+    def _core_args(self) -> tuple[Float64Array, Int64Array | None, Int64Array]:
         return self._vertices, self._offsets, self._indices
 
     def __repr__(self) -> str:
@@ -161,14 +168,15 @@ class Mesh:
         return f"Mesh({self.n_vertices} vertices, {self.n_faces} faces, {kind})"
 
 
-def as_mesh(mesh: Any, name: str = "mesh") -> Mesh:
+def as_mesh(mesh: MeshLike, name: str = "mesh") -> Mesh:
     """A Mesh from a Mesh, anything with ``.vertices`` and ``.faces``, or a (vertices, faces) pair."""
     if isinstance(mesh, Mesh):
         return mesh
-    if hasattr(mesh, "vertices") and hasattr(mesh, "faces"):
+    if isinstance(mesh, (tuple, list)):
+        if len(mesh) == 2:
+            return Mesh(mesh[0], mesh[1])
+    elif hasattr(mesh, "vertices") and hasattr(mesh, "faces"):
         return Mesh.from_trimesh(mesh)
-    if isinstance(mesh, (tuple, list)) and len(mesh) == 2:
-        return Mesh(mesh[0], mesh[1])
     raise InvalidInputError(
         f"{name} must be a shapequery.Mesh, a trimesh.Trimesh or a (vertices, faces) pair, "
         f"got {type(mesh).__name__}"

@@ -3,15 +3,15 @@
 from __future__ import annotations
 
 import time
-from functools import partial
 from collections.abc import Callable
+from functools import partial
 from typing import Any, TextIO
 
 import numpy as np
 
+from ._errors import DegenerateInputError, ShapeQueryError
 from ._mesh import Mesh
 from ._typing import VertexArea, Weighting
-from ._errors import DegenerateInputError, ShapeQueryError
 from .curvature import angle_deficits, gaussian_curvature
 from .diagrams import delaunay, voronoi
 from .mass import centroid, mass_properties
@@ -118,7 +118,10 @@ def _mass_section(mesh: Mesh, w: Callable[[str], Any], run: Callable[[str, Calla
               "  reverse, so these are the values of the solid its winding number defines\n")
         else:
             w("  integrated anyway (closure='none'): NOT a solid's values\n")
-    fmt = lambda a: "(" + ", ".join(f"{x:.6g}" for x in a) + ")"  # noqa: E731
+
+    def fmt(a: np.ndarray) -> str:
+        return "(" + ", ".join(f"{x:.6g}" for x in a) + ")"
+
     w(f"  volume             {p.volume:.10g}{' (faces wound inward: inverted)' if p.inverted else ''}\n")
     w(f"  surface area       {p.area:.10g}\n")
     w(f"  center of mass     {fmt(p.center_of_mass)}\n")
@@ -152,8 +155,13 @@ def _bounding_volumes(mesh: Mesh, run: Callable[[str, Callable[[], Any]], Any],
                       w: Callable[[str], Any]) -> None:
     """The hull of the vertices and every bounding volume, with its ratio to the hull."""
     from ._errors import DegenerateInputError
-    from .bounds import (aabb, bounding_cylinder, bounding_sphere, minimal_enclosing_ball,
-                         oriented_bounding_box)
+    from .bounds import (
+        aabb,
+        bounding_cylinder,
+        bounding_sphere,
+        minimal_enclosing_ball,
+        oriented_bounding_box,
+    )
     from .hull import convex_hull
 
     w("Convex hull and bounding volumes (of the vertices)\n")
@@ -268,7 +276,10 @@ def _medial_axis_section(mesh: Mesh, w: Callable[[str], Any], run: Callable[...,
             w(f"  Voronoi balls B_V  not defined: {exc}\n")
     else:
         w("  Voronoi balls B_V  not defined (the mesh is not closed)\n")
-    genus = lambda g: g if g is not None else "undefined"  # noqa: E731
+
+    def genus(g: int | None) -> int | str:
+        return g if g is not None else "undefined"
+
     w(f"  input surface      closed {t.is_closed}, {t.components} components, "
       f"genus {genus(t.genus)}, chi {t.euler_characteristic}\n")
     w("\n")

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._mesh import Mesh
+from ._typing import Float64Array, Int64Array
 
 __all__ = ["Balls", "SimplicialComplex"]
 
@@ -28,8 +29,8 @@ class Balls:
     2
     """
 
-    centers: np.ndarray
-    radii: np.ndarray
+    centers: Float64Array
+    radii: Float64Array
 
     def __len__(self) -> int:
         return int(self.radii.shape[0])
@@ -62,11 +63,11 @@ class SimplicialComplex:
     0
     """
 
-    points: np.ndarray
-    vertices: np.ndarray
-    edges: np.ndarray
-    triangles: np.ndarray
-    tetrahedra: np.ndarray
+    points: Float64Array
+    vertices: Int64Array
+    edges: Int64Array
+    triangles: Int64Array
+    tetrahedra: Int64Array
 
     @property
     def euler_characteristic(self) -> int:

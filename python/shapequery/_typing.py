@@ -30,11 +30,24 @@ class HasVerticesAndFaces(Protocol):
     def faces(self) -> ArrayLike: ...
 
 
+class HasCentersAndRadii(Protocol):
+    """Balls: anything with ``.centers`` (k, 3) and ``.radii`` (k,) (a :class:`Balls`)."""
+
+    @property
+    def centers(self) -> ArrayLike: ...
+
+    @property
+    def radii(self) -> ArrayLike: ...
+
+
 #: What :func:`shapequery.as_mesh` accepts: a Mesh, a trimesh.Trimesh or anything else with
 #: ``.vertices`` and ``.faces``, or a (vertices, faces) pair (faces (m, k) or ragged).
 MeshLike = Union[
     "Mesh", "trimesh.Trimesh", HasVerticesAndFaces, "tuple[ArrayLike, ArrayLike]", "list[ArrayLike]"
 ]
+
+#: Points (n, 3), or a mesh whose vertices are the points.
+PointsLike = Union[ArrayLike, HasVerticesAndFaces]
 
 Weighting = Literal["uniform", "area", "area_per_vertex", "angle"]
 BoundaryRule = Literal["gauss_bonnet", "ignore"]

@@ -122,7 +122,9 @@ def _face_size(face: Any, name: str, i: int) -> int:
         ) from None
 
 
-def _ragged_to_csr(faces: list, sizes: list[int], name: str) -> tuple[np.ndarray, np.ndarray]:
+def _ragged_to_csr(
+    faces: list[Any], sizes: list[int], name: str
+) -> tuple[np.ndarray, np.ndarray]:
     offsets = np.zeros(len(sizes) + 1, dtype=np.int64)
     np.cumsum(sizes, out=offsets[1:])
     arrays = []
@@ -148,3 +150,47 @@ def choice(value: Any, name: str, allowed: dict[str, Any]) -> Any:
     except (KeyError, TypeError):
         options = ", ".join(repr(k) for k in allowed)
         raise InvalidInputError(f"{name} must be one of {options}; got {value!r}") from None
+
+
+def _bound(limit: int) -> str:
+    return f"2**{limit.bit_length() - 1}" if limit & (limit - 1) == 0 else str(limit)
+
+
+def integer(value: object, name: str, *, minimum: int = 0, below: int = 2**63) -> int:
+    """An integer in ``[minimum, below)``; counts go to the core as int64, hence 2**63."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
+        raise InvalidInputError(f"{name} must be an integer >= {minimum}, got {value!r}")
+    number = int(value)
+    if number < minimum:
+        raise InvalidInputError(f"{name} must be an integer >= {minimum}, got {number}")
+    if number >= below:
+        raise InvalidInputError(f"{name} must be an integer < {_bound(below)}, got {number}")
+    return number
+
+
+#: Seeds go to the core as uint64 (mt19937_64), numpy's own range for SeedSequence entropy.
+SEED_LIMIT = 2**64
+
+
+def rng_seed(value: object) -> int:
+    """A generator seed: an integer in ``[0, 2**64)``."""
+    return integer(value, "seed", below=SEED_LIMIT)
+
+
+def thread_count(threads: object) -> int:
+    """The core's thread count: 0 (one per core) for None, else an integer >= 1 (a C int)."""
+    if threads is None:
+        return 0
+    if isinstance(threads, (bool, np.bool_)) or not isinstance(threads, (int, np.integer)) or not (
+        1 <= threads < 2**31
+    ):
+        raise InvalidInputError(f"threads must be None or an integer >= 1, got {threads!r}")
+    return int(threads)
+
+
+def points_of(value: Any, name: str) -> np.ndarray:
+    """(n, 3) float64 points from an array-like or anything with ``.vertices`` and
+    ``.faces`` (a Mesh, a trimesh.Trimesh: its vertices)."""
+    if hasattr(value, "vertices") and hasattr(value, "faces"):
+        return points_array(np.asarray(value.vertices), name)
+    return points_array(value, name)

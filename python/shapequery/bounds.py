@@ -10,15 +10,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, Optional
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _core
 from ._errors import InvalidInputError
-from ._typing import BoxMethod, SphereMethod
-from ._validate import choice, float_array, points_array
-from .hull import _points
+from ._typing import BoolArray, BoxMethod, Float64Array, Int64Array, PointsLike, SphereMethod
+from ._validate import choice, float_array, points_array, points_of
 
 __all__ = [
     "AxisAlignedBox",
@@ -43,7 +42,7 @@ _BOX = {
 }
 
 
-def _slack(tolerance: Optional[float], size: float) -> float:
+def _slack(tolerance: float | None, size: float) -> float:
     if tolerance is None:
         return 1e-12 * size
     t = float(tolerance)
@@ -52,7 +51,7 @@ def _slack(tolerance: Optional[float], size: float) -> float:
     return t
 
 
-def _vec(values: Any) -> np.ndarray:
+def _vec(values: ArrayLike) -> Float64Array:
     a = np.array(values, dtype=np.float64)
     a.flags.writeable = False
     return a
@@ -62,25 +61,26 @@ def _vec(values: Any) -> np.ndarray:
 class AxisAlignedBox:
     """``lower <= p <= upper`` coordinate-wise; ``lower``, ``upper`` : (3,) float64."""
 
-    lower: np.ndarray
-    upper: np.ndarray
+    lower: Float64Array
+    upper: Float64Array
 
     @property
-    def extents(self) -> np.ndarray:
+    def extents(self) -> Float64Array:
         return self.upper - self.lower
 
     @property
-    def center(self) -> np.ndarray:
+    def center(self) -> Float64Array:
         return (self.lower + self.upper) / 2
 
     @property
     def volume(self) -> float:
         return float(np.prod(self.extents))
 
-    def contains(self, points: Any, *, tolerance: Optional[float] = None) -> np.ndarray:
+    def contains(self, points: ArrayLike, *, tolerance: float | None = None) -> BoolArray:
         p = points_array(points, "points")
         t = _slack(tolerance, float(np.linalg.norm(self.extents)))
-        return np.all((p >= self.lower - t) & (p <= self.upper + t), axis=1)
+        inside: BoolArray = np.all((p >= self.lower - t) & (p <= self.upper + t), axis=1)
+        return inside
 
 
 @dataclass(frozen=True)
@@ -88,36 +88,38 @@ class Ball:
     """A ball; ``support`` lists the input indices on its boundary that determine it
     (empty for the quick bounding spheres)."""
 
-    center: np.ndarray
+    center: Float64Array
     radius: float
-    support: np.ndarray
+    support: Int64Array
 
     @property
     def volume(self) -> float:
         return 4.0 / 3.0 * math.pi * self.radius**3
 
-    def contains(self, points: Any, *, tolerance: Optional[float] = None) -> np.ndarray:
+    def contains(self, points: ArrayLike, *, tolerance: float | None = None) -> BoolArray:
         p = points_array(points, "points")
         t = _slack(tolerance, self.radius)
-        return np.linalg.norm(p - self.center, axis=1) <= self.radius + t
+        inside: BoolArray = np.linalg.norm(p - self.center, axis=1) <= self.radius + t
+        return inside
 
 
 @dataclass(frozen=True)
 class Circle:
     """A circle in the plane; ``support``: the 1 to 3 input indices on it that determine it."""
 
-    center: np.ndarray
+    center: Float64Array
     radius: float
-    support: np.ndarray
+    support: Int64Array
 
     @property
     def area(self) -> float:
         return math.pi * self.radius**2
 
-    def contains(self, points: Any, *, tolerance: Optional[float] = None) -> np.ndarray:
+    def contains(self, points: ArrayLike, *, tolerance: float | None = None) -> BoolArray:
         p = points_array(points, "points", dims=(2,))
         t = _slack(tolerance, self.radius)
-        return np.linalg.norm(p - self.center, axis=1) <= self.radius + t
+        inside: BoolArray = np.linalg.norm(p - self.center, axis=1) <= self.radius + t
+        return inside
 
 
 @dataclass(frozen=True)
@@ -134,30 +136,31 @@ class OrientedBox:
     volume : float
     """
 
-    center: np.ndarray
-    axes: np.ndarray
-    extents: np.ndarray
+    center: Float64Array
+    axes: Float64Array
+    extents: Float64Array
     volume: float
 
     @property
-    def corners(self) -> np.ndarray:
+    def corners(self) -> Float64Array:
         """(8, 3) float64; corner i has sign (-1)^(bit k of i + 1) along axis k."""
         signs = np.array([[(i >> k & 1) * 2 - 1 for k in range(3)] for i in range(8)], float)
         return self.center + (signs * (self.extents / 2)) @ self.axes.T
 
-    def contains(self, points: Any, *, tolerance: Optional[float] = None) -> np.ndarray:
+    def contains(self, points: ArrayLike, *, tolerance: float | None = None) -> BoolArray:
         p = points_array(points, "points")
         t = _slack(tolerance, float(np.linalg.norm(self.extents)))
         local = (p - self.center) @ self.axes
-        return np.all(np.abs(local) <= self.extents / 2 + t, axis=1)
+        inside: BoolArray = np.all(np.abs(local) <= self.extents / 2 + t, axis=1)
+        return inside
 
 
 @dataclass(frozen=True)
 class Cylinder:
     """A solid cylinder: axis segment ``center +- axis * height / 2``, ``radius``."""
 
-    center: np.ndarray
-    axis: np.ndarray
+    center: Float64Array
+    axis: Float64Array
     radius: float
     height: float
 
@@ -165,16 +168,17 @@ class Cylinder:
     def volume(self) -> float:
         return math.pi * self.radius**2 * self.height
 
-    def contains(self, points: Any, *, tolerance: Optional[float] = None) -> np.ndarray:
+    def contains(self, points: ArrayLike, *, tolerance: float | None = None) -> BoolArray:
         p = points_array(points, "points")
         t = _slack(tolerance, math.hypot(2 * self.radius, self.height))
         r = p - self.center
         along = r @ self.axis
         radial = np.linalg.norm(r - np.outer(along, self.axis), axis=1)
-        return (np.abs(along) <= self.height / 2 + t) & (radial <= self.radius + t)
+        inside: BoolArray = (np.abs(along) <= self.height / 2 + t) & (radial <= self.radius + t)
+        return inside
 
 
-def aabb(points: Any) -> AxisAlignedBox:
+def aabb(points: PointsLike) -> AxisAlignedBox:
     """Axis-aligned bounding box (one parallel streaming pass).
 
     Parameters
@@ -188,11 +192,11 @@ def aabb(points: Any) -> AxisAlignedBox:
     >>> box.lower.tolist(), box.upper.tolist(), box.volume
     ([-1.0, 0.0, 0.0], [1.0, 2.0, 3.0], 12.0)
     """
-    lower, upper = _core.aabb(_points(points, "points"))
+    lower, upper = _core.aabb(points_of(points, "points"))
     return AxisAlignedBox(_vec(lower), _vec(upper))
 
 
-def bounding_sphere(points: Any, *, method: SphereMethod = "ritter") -> Ball:
+def bounding_sphere(points: PointsLike, *, method: SphereMethod = "ritter") -> Ball:
     """A quick bounding sphere (not minimal; see :func:`minimal_enclosing_ball`).
 
     Parameters
@@ -212,12 +216,12 @@ def bounding_sphere(points: Any, *, method: SphereMethod = "ritter") -> Ball:
     1.013794
     """
     center, radius = _core.bounding_sphere(
-        _points(points, "points"), choice(method, "method", _SPHERE)
+        points_of(points, "points"), choice(method, "method", _SPHERE)
     )
     return Ball(_vec(center), float(radius), np.zeros(0, dtype=np.int64))
 
 
-def minimal_enclosing_ball(points: Any, radii: Any = None) -> Ball:
+def minimal_enclosing_ball(points: PointsLike, radii: ArrayLike | None = None) -> Ball:
     """The smallest ball enclosing a point set, or a set of balls.
 
     Parameters
@@ -250,7 +254,7 @@ def minimal_enclosing_ball(points: Any, radii: Any = None) -> Ball:
     >>> sq.minimal_enclosing_ball([[0, 0, 0], [4, 0, 0]], radii=[1, 1]).radius
     3.0
     """
-    array = _points(points, "points" if radii is None else "centers")
+    array = points_of(points, "points" if radii is None else "centers")
     if radii is None:
         center, radius, support = _core.minimal_enclosing_ball(array)
     else:
@@ -261,7 +265,7 @@ def minimal_enclosing_ball(points: Any, radii: Any = None) -> Ball:
     return Ball(_vec(center), float(radius), support)
 
 
-def minimal_enclosing_circle(points: Any) -> Circle:
+def minimal_enclosing_circle(points: ArrayLike) -> Circle:
     """The smallest circle enclosing a planar point set (the solver of
     :func:`minimal_enclosing_ball`, in 2-D).
 
@@ -282,7 +286,7 @@ def minimal_enclosing_circle(points: Any) -> Circle:
     return Circle(_vec(center), float(radius), support)
 
 
-def oriented_bounding_box(points: Any, *, method: BoxMethod = "exact") -> OrientedBox:
+def oriented_bounding_box(points: PointsLike, *, method: BoxMethod = "exact") -> OrientedBox:
     """An oriented bounding box.
 
     Parameters
@@ -335,13 +339,13 @@ def oriented_bounding_box(points: Any, *, method: BoxMethod = "exact") -> Orient
     8.0
     """
     center, axes, extents, volume = _core.oriented_bounding_box(
-        _points(points, "points"), choice(method, "method", _BOX)
+        points_of(points, "points"), choice(method, "method", _BOX)
     )
     axes.flags.writeable = False
     return OrientedBox(_vec(center), axes, _vec(extents), float(volume))
 
 
-def bounding_cylinder(points: Any, axis: Any = None) -> Cylinder:
+def bounding_cylinder(points: PointsLike, axis: ArrayLike | None = None) -> Cylinder:
     """A bounding cylinder (the lecture's "common in early FPS games").
 
     Parameters
@@ -365,7 +369,7 @@ def bounding_cylinder(points: Any, axis: Any = None) -> Cylinder:
     >>> round(c.radius, 12), round(c.height, 12), c.center.round(12).tolist()
     (1.0, 3.0, [0.0, 0.0, 1.5])
     """
-    array = _points(points, "points")
+    array = points_of(points, "points")
     if axis is not None:
         a = float_array(axis, "axis", columns=None).reshape(-1)
         if a.shape != (3,):

@@ -23,18 +23,17 @@ Poles no evidence reaches stay unlabeled (0).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, Optional
 
 import numpy as np
-from numpy.typing import ArrayLike
+from numpy.typing import ArrayLike, NDArray
 
 from . import _core
 from ._errors import InvalidInputError
 from ._mesh import Mesh
-from ._shapes import SimplicialComplex
 from ._pole_labels import given_labels
-from ._validate import points_array
-from .diagrams import _threads
+from ._shapes import SimplicialComplex
+from ._typing import Float64Array, Int8Array, Int64Array, MeshLike
+from ._validate import points_array, thread_count
 from .poles import Poles, check_poles
 from .poles import poles as compute_poles
 
@@ -55,8 +54,8 @@ class PoleLabels:
     n_unlabeled : int
     """
 
-    labels: np.ndarray
-    confidence: np.ndarray
+    labels: Int8Array
+    confidence: Float64Array
     n_unlabeled: int
 
 
@@ -91,15 +90,17 @@ class PowerCrust:
 
     mesh: Mesh
     poles: Poles
-    labels: np.ndarray
-    confidence: np.ndarray
+    labels: Int8Array
+    confidence: Float64Array
     power_shape: SimplicialComplex
-    face_poles: np.ndarray
+    face_poles: Int64Array
     n_unlabeled: int
     n_open_faces: int
 
 
-def _canonical_poles(poles: Poles) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+def _canonical_poles(
+    poles: Poles,
+) -> tuple[Float64Array, Float64Array, Int64Array, NDArray[np.uint8]]:
     # Views, not copies, for a record made by shapequery.poles.
     box = np.ascontiguousarray(poles.from_box, dtype=np.bool_).view(np.uint8)
     return (np.ascontiguousarray(poles.centers, dtype=np.float64),
@@ -117,16 +118,16 @@ def _check_options(deep_intersection: float, box_margin: float) -> tuple[float, 
     return deep, margin
 
 
-def _poles_of(p: np.ndarray, poles: Any, threads: Optional[int]) -> Poles:  # noqa: UP007
+def _poles_of(p: Float64Array, poles: Poles | None, threads: int | None) -> Poles:
     # The same check as polar_balls: a Poles record of these very points.
     return check_poles(p, poles) if poles is not None else compute_poles(p, threads=threads)
 
 
 def label_poles(
     points: ArrayLike,
-    poles: Optional[Poles] = None,  # noqa: UP007
+    poles: Poles | None = None,
     *,
-    threads: Optional[int] = None,  # noqa: UP007
+    threads: int | None = None,
     deep_intersection: float = 0.0,
     box_margin: float = 0.05,
 ) -> PoleLabels:
@@ -166,17 +167,17 @@ def label_poles(
     p = points_array(points, "points")
     deep, margin = _check_options(deep_intersection, box_margin)
     pl = _poles_of(p, poles, threads)
-    d = _core.power_crust(p, *_canonical_poles(pl), None, _threads(threads), deep, margin, False)
+    d = _core.power_crust(p, *_canonical_poles(pl), None, thread_count(threads), deep, margin, False)
     return PoleLabels(d["labels"], d["confidence"], int(d["n_unlabeled"]))
 
 
 def power_crust(
     points: ArrayLike,
     *,
-    poles: Optional[Poles] = None,  # noqa: UP007
-    mesh: Any = None,
-    normals: Optional[ArrayLike] = None,  # noqa: UP007
-    threads: Optional[int] = None,  # noqa: UP007
+    poles: Poles | None = None,
+    mesh: MeshLike | None = None,
+    normals: ArrayLike | None = None,
+    threads: int | None = None,
     deep_intersection: float = 0.0,
     box_margin: float = 0.05,
 ) -> PowerCrust:
@@ -218,13 +219,13 @@ def power_crust(
     p = points_array(points, "points")
     deep, margin = _check_options(deep_intersection, box_margin)
     pl = _poles_of(p, poles, threads)
-    labels: Optional[np.ndarray] = None  # noqa: UP007
-    confidence: Optional[np.ndarray] = None  # noqa: UP007
+    labels: Int8Array | None = None
+    confidence: Float64Array | None = None
     given = given_labels(pl, mesh, normals)
     if given is not None:
         labels = np.ascontiguousarray(given[0], dtype=np.int8)
         confidence = given[1]
-    d = _core.power_crust(p, *_canonical_poles(pl), labels, _threads(threads), deep, margin, True)
+    d = _core.power_crust(p, *_canonical_poles(pl), labels, thread_count(threads), deep, margin, True)
     k = d["power_shape"]
     shape = SimplicialComplex(np.asarray(pl.centers), k["vertices"], k["edges"],
                               k["triangles"], k["tetrahedra"])

@@ -2,13 +2,9 @@
 
 from __future__ import annotations
 
-from typing import Any
-
-import numpy as np
-
 from . import _core
 from ._mesh import as_mesh
-from ._typing import BoundaryRule, VertexArea
+from ._typing import BoundaryRule, Float64Array, MeshLike, VertexArea
 from ._validate import choice
 
 __all__ = ["angle_deficits", "gaussian_curvature", "vertex_areas"]
@@ -17,7 +13,7 @@ _BOUNDARY = {"gauss_bonnet": _core.BoundaryRule.gauss_bonnet, "ignore": _core.Bo
 _AREA = {"barycentric": _core.VertexArea.barycentric, "voronoi": _core.VertexArea.voronoi}
 
 
-def angle_deficits(mesh: Any, *, boundary: BoundaryRule = "gauss_bonnet") -> np.ndarray:
+def angle_deficits(mesh: MeshLike, *, boundary: BoundaryRule = "gauss_bonnet") -> Float64Array:
     """Angle deficit at every vertex: 2*pi (pi on a boundary) minus the sum of its corner angles.
 
     Parameters
@@ -62,7 +58,7 @@ def angle_deficits(mesh: Any, *, boundary: BoundaryRule = "gauss_bonnet") -> np.
     return _core.angle_deficits(*as_mesh(mesh)._core_args, rule)
 
 
-def vertex_areas(mesh: Any, *, area: VertexArea = "voronoi") -> np.ndarray:
+def vertex_areas(mesh: MeshLike, *, area: VertexArea = "voronoi") -> Float64Array:
     """The area each vertex stands for; the areas sum to the mesh's total face area.
 
     Parameters
@@ -87,8 +83,8 @@ def vertex_areas(mesh: Any, *, area: VertexArea = "voronoi") -> np.ndarray:
 
 
 def gaussian_curvature(
-    mesh: Any, *, area: VertexArea = "voronoi", boundary: BoundaryRule = "gauss_bonnet"
-) -> np.ndarray:
+    mesh: MeshLike, *, area: VertexArea = "voronoi", boundary: BoundaryRule = "gauss_bonnet"
+) -> Float64Array:
     """Discrete Gaussian curvature: the angle deficit divided by the vertex area.
 
     Parameters

@@ -15,14 +15,15 @@ Weights are squared radii: the weighted point ``(p, w)`` is the ball of centre
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, Optional
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _core
 from ._errors import InvalidInputError
-from ._validate import float_array, points_array
+from ._typing import BoolArray, Float64Array, Int64Array
+from ._validate import float_array, points_array, thread_count
 
 __all__ = [
     "ClippedCells",
@@ -35,15 +36,7 @@ __all__ = [
 ]
 
 
-def _threads(threads: Any) -> int:
-    if threads is None:
-        return 0
-    if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or threads < 1:
-        raise InvalidInputError(f"threads must be None or an integer >= 1, got {threads!r}")
-    return int(threads)
-
-
-def _weights(weights: Any, n: int) -> np.ndarray:
+def _weights(weights: ArrayLike, n: int) -> Float64Array:
     array = float_array(weights, "weights", columns=None)
     if array.shape != (n,):
         raise InvalidInputError(f"weights must have shape ({n},), got {tuple(array.shape)}")
@@ -81,13 +74,13 @@ class Triangulation:
         The weights of a regular triangulation; None for a Delaunay one.
     """
 
-    points: np.ndarray
-    simplices: np.ndarray
-    neighbors: np.ndarray
-    hull_facets: np.ndarray
-    vertex_map: np.ndarray
+    points: Float64Array
+    simplices: Int64Array
+    neighbors: Int64Array
+    hull_facets: Int64Array
+    vertex_map: Int64Array
     n_vertices: int
-    weights: Optional[np.ndarray] = None  # noqa: UP007 (evaluated on 3.9)
+    weights: Float64Array | None = None
 
     @property
     def dim(self) -> int:
@@ -99,7 +92,7 @@ class Triangulation:
         return int(self.simplices.shape[0])
 
     @property
-    def hidden(self) -> np.ndarray:
+    def hidden(self) -> Int64Array:
         """(k,) int64: the input points whose (power) cell is empty; none in a Delaunay one."""
         return np.flatnonzero(self.vertex_map < 0).astype(np.int64)
 
@@ -108,7 +101,7 @@ class Triangulation:
         """Bytes held by the output arrays (not counting the input points)."""
         return _nbytes(self.simplices, self.neighbors, self.hull_facets, self.vertex_map)
 
-    def find_simplex(self, queries: ArrayLike) -> np.ndarray:
+    def find_simplex(self, queries: ArrayLike) -> Int64Array:
         """The simplex containing each query point, -1 outside the convex hull.
 
         A point on a facet shared by several simplices gets one of them. Exact
@@ -130,7 +123,7 @@ class Triangulation:
     locate = find_simplex
 
 
-def delaunay(points: ArrayLike, *, threads: Optional[int] = None) -> Triangulation:  # noqa: UP007
+def delaunay(points: ArrayLike, *, threads: int | None = None) -> Triangulation:
     """Delaunay triangulation of 2-D or 3-D points.
 
     Parameters
@@ -164,12 +157,12 @@ def delaunay(points: ArrayLike, *, threads: Optional[int] = None) -> Triangulati
     array([ 0, -1])
     """
     p = points_array(points, "points", dims=(2, 3))
-    d = _core.delaunay(p, _threads(threads))
+    d = _core.delaunay(p, thread_count(threads))
     return Triangulation(points=p, **d)
 
 
 def regular_triangulation(
-    points: ArrayLike, weights: ArrayLike, *, threads: Optional[int] = None  # noqa: UP007
+    points: ArrayLike, weights: ArrayLike, *, threads: int | None = None
 ) -> Triangulation:
     """Regular (weighted Delaunay) triangulation of weighted 2-D or 3-D points.
 
@@ -200,7 +193,7 @@ def regular_triangulation(
     """
     p = points_array(points, "points", dims=(2, 3))
     w = _weights(weights, p.shape[0])
-    d = _core.regular_triangulation(p, w, _threads(threads))
+    d = _core.regular_triangulation(p, w, thread_count(threads))
     return Triangulation(points=p, weights=w, **d)
 
 
@@ -236,16 +229,16 @@ class ClippedCells:
         Cell ``i`` has faces ``cell_face_offsets[i]:cell_face_offsets[i + 1]``.
     """
 
-    volumes: np.ndarray
-    centroids: np.ndarray
-    vertices: np.ndarray
-    vertex_offsets: np.ndarray
-    face_offsets: np.ndarray
-    face_vertices: np.ndarray
-    face_neighbors: np.ndarray
-    cell_face_offsets: np.ndarray
+    volumes: Float64Array
+    centroids: Float64Array
+    vertices: Float64Array
+    vertex_offsets: Int64Array
+    face_offsets: Int64Array
+    face_vertices: Int64Array
+    face_neighbors: Int64Array
+    cell_face_offsets: Int64Array
 
-    def faces(self, cell: int) -> list[np.ndarray]:
+    def faces(self, cell: int) -> list[Int64Array]:
         """The faces of one cell, each an array of indices into ``vertices``."""
         first, last = self.cell_face_offsets[cell], self.cell_face_offsets[cell + 1]
         o = self.face_offsets
@@ -288,24 +281,24 @@ class PowerDiagram:
     """
 
     triangulation: Triangulation
-    vertices: np.ndarray
-    cell_offsets: np.ndarray
-    cell_vertices: np.ndarray
-    cell_unbounded: np.ndarray
-    ridge_points: np.ndarray
-    ridge_offsets: np.ndarray
-    ridge_vertices: np.ndarray
-    cells: Optional[ClippedCells]  # noqa: UP007
+    vertices: Float64Array
+    cell_offsets: Int64Array
+    cell_vertices: Int64Array
+    cell_unbounded: BoolArray
+    ridge_points: Int64Array
+    ridge_offsets: Int64Array
+    ridge_vertices: Int64Array
+    cells: ClippedCells | None
 
     @property
-    def points(self) -> np.ndarray:
+    def points(self) -> Float64Array:
         return self.triangulation.points
 
-    def cell(self, i: int) -> np.ndarray:
+    def cell(self, i: int) -> Int64Array:
         """Vertex indices of the cell of point ``i``."""
         return self.cell_vertices[self.cell_offsets[i] : self.cell_offsets[i + 1]]
 
-    def ridge(self, r: int) -> np.ndarray:
+    def ridge(self, r: int) -> Int64Array:
         """Vertex indices of ridge ``r`` (-1 first when it is unbounded)."""
         return self.ridge_vertices[self.ridge_offsets[r] : self.ridge_offsets[r + 1]]
 
@@ -338,7 +331,7 @@ def _bounds(bounds: Any, halfspaces: Any, dim: int) -> tuple[Any, Any, Any]:
     return lo, hi, h
 
 
-def _diagram(d: dict, points: np.ndarray, weights: Optional[np.ndarray]) -> PowerDiagram:  # noqa: UP007
+def _diagram(d: dict[str, Any], points: Float64Array, weights: Float64Array | None) -> PowerDiagram:
     t = d.pop("triangulation")
     cells = d.pop("cells")
     d["cell_unbounded"] = d["cell_unbounded"].view(np.bool_)
@@ -352,9 +345,9 @@ def _diagram(d: dict, points: np.ndarray, weights: Optional[np.ndarray]) -> Powe
 def voronoi(
     points: ArrayLike,
     *,
-    bounds: Any = None,
-    halfspaces: Optional[ArrayLike] = None,  # noqa: UP007
-    threads: Optional[int] = None,  # noqa: UP007
+    bounds: tuple[ArrayLike, ArrayLike] | None = None,
+    halfspaces: ArrayLike | None = None,
+    threads: int | None = None,
 ) -> PowerDiagram:
     """Voronoi diagram of 2-D or 3-D points: the dual of :func:`delaunay`.
 
@@ -383,7 +376,7 @@ def voronoi(
     """
     p = points_array(points, "points", dims=(2, 3))
     lo, hi, h = _bounds(bounds, halfspaces, p.shape[1])
-    d = _core.voronoi(p, _threads(threads), lo, hi, h)
+    d = _core.voronoi(p, thread_count(threads), lo, hi, h)
     return _diagram(d, p, None)
 
 
@@ -391,9 +384,9 @@ def power_diagram(
     points: ArrayLike,
     weights: ArrayLike,
     *,
-    bounds: Any = None,
-    halfspaces: Optional[ArrayLike] = None,  # noqa: UP007
-    threads: Optional[int] = None,  # noqa: UP007
+    bounds: tuple[ArrayLike, ArrayLike] | None = None,
+    halfspaces: ArrayLike | None = None,
+    threads: int | None = None,
 ) -> PowerDiagram:
     """Power (Laguerre) diagram of weighted points: the dual of :func:`regular_triangulation`.
 
@@ -422,6 +415,6 @@ def power_diagram(
     p = points_array(points, "points", dims=(2, 3))
     w = _weights(weights, p.shape[0])
     lo, hi, h = _bounds(bounds, halfspaces, p.shape[1])
-    d = _core.power_diagram(p, w, _threads(threads), lo, hi, h)
+    d = _core.power_diagram(p, w, thread_count(threads), lo, hi, h)
     return _diagram(d, p, w)
 

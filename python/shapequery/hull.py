@@ -3,27 +3,18 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, Optional
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _core
 from ._mesh import Mesh
-from ._typing import HullMethod
-from ._validate import choice, points_array
+from ._typing import BoolArray, Float64Array, HullMethod, Int64Array, PointsLike
+from ._validate import choice, points_array, points_of
 
 __all__ = ["ConvexHull", "convex_hull", "in_convex_hull"]
 
 _METHOD = {"quickhull": _core.HullMethod.quickhull, "delaunay": _core.HullMethod.delaunay}
-
-
-def _points(value: Any, name: str) -> np.ndarray:
-    """(n, 3) float64 points from an array-like, a Mesh or anything with ``.vertices``."""
-    if isinstance(value, Mesh):
-        return value.vertices
-    if hasattr(value, "vertices") and hasattr(value, "faces"):
-        return points_array(np.asarray(value.vertices), name)
-    return points_array(value, name)
 
 
 @dataclass(frozen=True)
@@ -45,25 +36,25 @@ class ConvexHull:
     """
 
     mesh: Mesh
-    vertex_indices: np.ndarray
-    triangles: np.ndarray
+    vertex_indices: Int64Array
+    triangles: Int64Array
     volume: float
     area: float
 
     @property
-    def vertices(self) -> np.ndarray:
+    def vertices(self) -> Float64Array:
         """(k, 3) float64: the hull vertices."""
         return self.mesh.vertices
 
     def contains(
-        self, queries: Any, *, tolerance: Optional[float] = None, exact: bool = False
-    ) -> np.ndarray:
+        self, queries: ArrayLike, *, tolerance: float | None = None, exact: bool = False
+    ) -> BoolArray:
         """``in_convex_hull(self, queries, ...)``."""
         return in_convex_hull(self, queries, tolerance=tolerance, exact=exact)
 
 
 def convex_hull(
-    points: Any, *, method: HullMethod = "quickhull", merge_coplanar: bool = False
+    points: PointsLike, *, method: HullMethod = "quickhull", merge_coplanar: bool = False
 ) -> ConvexHull:
     """Convex hull of a 3-D point set, with exact predicates.
 
@@ -107,7 +98,7 @@ def convex_hull(
     [4, 4, 4, 4, 4, 4]
     """
     chosen = choice(method, "method", _METHOD)
-    array = _points(points, "points")
+    array = points_of(points, "points")
     r = _core.convex_hull(array, chosen, bool(merge_coplanar))
     if merge_coplanar:
         mesh = Mesh.from_csr(r["vertices"], r["offsets"], r["indices"])
@@ -123,12 +114,12 @@ def convex_hull(
 
 
 def in_convex_hull(
-    hull_or_points: Any,
-    queries: Any,
+    hull_or_points: ConvexHull | PointsLike,
+    queries: ArrayLike,
     *,
-    tolerance: Optional[float] = None,
+    tolerance: float | None = None,
     exact: bool = False,
-) -> np.ndarray:
+) -> BoolArray:
     """Which query points lie in a convex hull: the lecture's half-space test.
 
     A query is inside when, for every face, the dot product of the face's outward

@@ -3,14 +3,15 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Optional
+from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _core
 from ._mesh import as_mesh
-from ._typing import CentroidMethod, Closure, InsideMethod
-from ._validate import choice, points_array
+from ._typing import BoolArray, CentroidMethod, Closure, Float64Array, InsideMethod, MeshLike
+from ._validate import choice, integer, points_array, rng_seed
 
 __all__ = [
     "Centroid",
@@ -34,7 +35,7 @@ _METHOD = {
 }
 
 
-def _readonly(array: np.ndarray) -> np.ndarray:
+def _readonly(array: Float64Array) -> Float64Array:
     array.flags.writeable = False
     return array
 
@@ -88,16 +89,16 @@ class MassProperties:
     mass: float
     density: float
     area: float
-    center_of_mass: np.ndarray
-    inertia: np.ndarray
-    principal_moments: np.ndarray
-    principal_axes: np.ndarray
-    surface_centroid: np.ndarray
+    center_of_mass: Float64Array
+    inertia: Float64Array
+    principal_moments: Float64Array
+    principal_axes: Float64Array
+    surface_centroid: Float64Array
     inverted: bool
     is_solid: bool
-    components: Optional[tuple[MassProperties, ...]] = field(default=None, repr=False)  # noqa: UP007
-    boundary_edges: Optional[int] = None  # noqa: UP007
-    non_manifold_edges: Optional[int] = None  # noqa: UP007
+    components: tuple[MassProperties, ...] | None = field(default=None, repr=False)
+    boundary_edges: int | None = None
+    non_manifold_edges: int | None = None
 
     @classmethod
     def _from_core(cls, d: dict[str, Any], density: float) -> MassProperties:
@@ -123,7 +124,7 @@ class MassProperties:
             is_solid=bool(d["is_solid"]),
         )
 
-    def inertia_about(self, point: Any) -> np.ndarray:
+    def inertia_about(self, point: ArrayLike) -> Float64Array:
         """Inertia tensor about another point, by the parallel-axis theorem.
 
         ``I_p = I + mass * (|d|^2 E - d d^T)`` with ``d = center_of_mass - point``;
@@ -135,11 +136,12 @@ class MassProperties:
 
             raise InvalidInputError(f"point is not finite: {p.tolist()}")
         d = self.center_of_mass - p
-        return self.inertia + self.mass * (np.dot(d, d) * np.eye(3) - np.outer(d, d))
+        about: Float64Array = self.inertia + self.mass * (np.dot(d, d) * np.eye(3) - np.outer(d, d))
+        return about
 
 
 def mass_properties(
-    mesh: Any,
+    mesh: MeshLike,
     *,
     density: float = 1.0,
     closure: Closure = "manifold",
@@ -239,15 +241,15 @@ class Centroid:
         inside; 0 otherwise.
     """
 
-    point: np.ndarray
+    point: Float64Array
     method: str
-    standard_error: np.ndarray
+    standard_error: Float64Array
     samples: int
     inside: int
 
 
 def centroid(
-    mesh: Any,
+    mesh: MeshLike,
     *,
     method: CentroidMethod = "volume",
     samples: int = 100_000,
@@ -282,6 +284,7 @@ def centroid(
     Examples
     --------
     >>> import numpy as np
+from numpy.typing import ArrayLike
     >>> import shapequery as sq
     >>> mesh = sq.primitives.torus()
     >>> bool(np.allclose(sq.centroid(mesh).point, 0, atol=1e-12))
@@ -293,16 +296,8 @@ def centroid(
     m = as_mesh(mesh)
     code = choice(method, "method", _METHOD)
     c = choice(closure, "closure", _CLOSURE)
-    for name, value, low in (("samples", samples, 1), ("seed", seed, 0)):
-        if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
-            from ._errors import InvalidInputError
-
-            raise InvalidInputError(f"{name} must be an integer, got {value!r}")
-        if value < low or value >= 2**63:
-            from ._errors import InvalidInputError
-
-            raise InvalidInputError(f"{name} must be in [{low}, 2**63), got {value}")
-    d = _core.centroid(*m._core_args, code, int(samples), int(seed), c)
+    n_samples = integer(samples, "samples", minimum=1)
+    d = _core.centroid(*m._core_args, code, n_samples, rng_seed(seed), c)
     return Centroid(
         point=_readonly(d["point"]),
         method=str(method),
@@ -330,8 +325,8 @@ def _beta(beta: Any) -> float:
 
 
 def contains(
-    mesh: Any, points: Any, *, method: InsideMethod = "auto", beta: float = 2.0
-) -> np.ndarray:
+    mesh: MeshLike, points: ArrayLike, *, method: InsideMethod = "auto", beta: float = 2.0
+) -> BoolArray:
     """Which points lie inside the solid a mesh bounds.
 
     Two methods, chosen by ``method``:
@@ -391,7 +386,7 @@ def contains(
     return inside.view(np.bool_)
 
 
-def winding_number(mesh: Any, points: Any, *, beta: float = 2.0) -> np.ndarray:
+def winding_number(mesh: MeshLike, points: ArrayLike, *, beta: float = 2.0) -> Float64Array:
     """Generalised winding number of a mesh at each point (Jacobson et al. 2013).
 
     The sum of the triangles' signed solid angles at the point over 4 pi: 1

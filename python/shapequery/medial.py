@@ -120,6 +120,7 @@ def polar_balls(
     p = points_array(points, "points")
     pl = check_poles(p, poles) if poles is not None else compute_poles(p, threads=threads)
     given = given_labels(pl, mesh, normals)
+    method: LabelMethod
     if given is None:
         lab = label_poles(p, pl, threads=threads)
         labels, confidence, method = lab.labels, lab.confidence, "power_crust"

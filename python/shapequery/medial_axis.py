@@ -14,14 +14,15 @@ import time
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
-from typing import Any, TextIO, TypeVar
+from typing import TextIO, TypeVar
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ._errors import DegenerateInputError
 from ._mesh import Mesh
 from ._shapes import Balls, SimplicialComplex
-from ._typing import MeshLike
+from ._typing import Float64Array, Int8Array, MeshLike
 from ._validate import points_array
 from .crust import power_crust
 from .io import save, save_balls, save_complex
@@ -68,10 +69,10 @@ class MedialAxis:
         Seconds per stage, in order.
     """
 
-    points: np.ndarray
+    points: Float64Array
     poles: Poles
-    labels: np.ndarray
-    confidence: np.ndarray
+    labels: Int8Array
+    confidence: Float64Array
     label_method: str
     inner_balls: Balls
     power_shape: SimplicialComplex
@@ -134,10 +135,10 @@ class MedialAxis:
 
 
 def medial_axis(
-    points: Any,
+    points: ArrayLike,
     *,
     mesh: MeshLike | None = None,
-    normals: Any = None,
+    normals: ArrayLike | None = None,
     threads: int | None = None,
     progress: bool | TextIO = False,
 ) -> MedialAxis:
@@ -185,7 +186,7 @@ def medial_axis(
     if progress is True:
         stream = sys.stderr
     elif progress:
-        stream = progress  # type: ignore[assignment]
+        stream = progress
     timings: dict[str, float] = {}
     stages = 4
 
@@ -218,7 +219,7 @@ def medial_axis(
                       crust.power_shape, dual, crust.mesh, timings)
 
 
-def _empty_complex(points: np.ndarray) -> SimplicialComplex:
+def _empty_complex(points: Float64Array) -> SimplicialComplex:
     return SimplicialComplex(points, np.zeros(0, np.int64), np.zeros((0, 2), np.int64),
                              np.zeros((0, 3), np.int64), np.zeros((0, 4), np.int64))
 

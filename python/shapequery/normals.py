@@ -2,13 +2,9 @@
 
 from __future__ import annotations
 
-from typing import Any
-
-import numpy as np
-
 from . import _core
 from ._mesh import as_mesh
-from ._typing import Weighting
+from ._typing import Float64Array, MeshLike, Weighting
 from ._validate import choice
 
 __all__ = ["face_areas", "face_normals", "vertex_normals"]
@@ -21,7 +17,7 @@ _WEIGHTING = {
 }
 
 
-def face_normals(mesh: Any) -> np.ndarray:
+def face_normals(mesh: MeshLike) -> Float64Array:
     """Unit normal of every face, by Newell's method.
 
     The Newell vector ``N = sum_i (v_i - v_0) x (v_{i+1} - v_0)`` is twice the
@@ -46,7 +42,7 @@ def face_normals(mesh: Any) -> np.ndarray:
     return _core.face_normals(*as_mesh(mesh)._core_args)
 
 
-def face_areas(mesh: Any) -> np.ndarray:
+def face_areas(mesh: MeshLike) -> Float64Array:
     """Area of every face: half the length of its Newell vector.
 
     Exact for planar polygons (convex or not); for a non-planar polygon, the
@@ -69,7 +65,7 @@ def face_areas(mesh: Any) -> np.ndarray:
     return _core.face_areas(*as_mesh(mesh)._core_args)
 
 
-def vertex_normals(mesh: Any, *, weighting: Weighting = "angle") -> np.ndarray:
+def vertex_normals(mesh: MeshLike, *, weighting: Weighting = "angle") -> Float64Array:
     """Unit normal at every vertex: a weighted mean of the incident faces' unit normals.
 
     Parameters

@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, Optional
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -24,8 +23,8 @@ from numpy.typing import ArrayLike
 from . import _core
 from ._errors import InvalidInputError
 from ._shapes import Balls
-from ._validate import points_array
-from .diagrams import _threads
+from ._typing import BoolArray, Float64Array, Int64Array
+from ._validate import points_array, thread_count
 
 __all__ = ["Poles", "check_poles", "poles"]
 
@@ -52,37 +51,37 @@ class Poles:
         The samples.
     """
 
-    centers: np.ndarray
-    radii: np.ndarray
-    sample_poles: np.ndarray
-    from_box: np.ndarray
-    points: np.ndarray
+    centers: Float64Array
+    radii: Float64Array
+    sample_poles: Int64Array
+    from_box: BoolArray
+    points: Float64Array
 
     def __len__(self) -> int:
         return int(self.radii.shape[0])
 
     @property
-    def first(self) -> np.ndarray:
+    def first(self) -> Float64Array:
         """(n, 3) float64: each sample's first pole (its farthest Voronoi vertex)."""
         return self.centers[self.sample_poles[:, 0]]
 
     @property
-    def second(self) -> np.ndarray:
+    def second(self) -> Float64Array:
         """(n, 3) float64: each sample's second pole (the farthest on the other side)."""
         return self.centers[self.sample_poles[:, 1]]
 
     @property
-    def first_radius(self) -> np.ndarray:
+    def first_radius(self) -> Float64Array:
         """(n,) float64: the radius of each sample's first polar ball."""
         return self.radii[self.sample_poles[:, 0]]
 
     @property
-    def second_radius(self) -> np.ndarray:
+    def second_radius(self) -> Float64Array:
         """(n,) float64: the radius of each sample's second polar ball."""
         return self.radii[self.sample_poles[:, 1]]
 
     @property
-    def owner(self) -> np.ndarray:
+    def owner(self) -> Int64Array:
         """(m,) int64: for each pole, the smallest index of a sample it is a pole of
         (``sample_poles`` lists them all)."""
         n = len(self.sample_poles)
@@ -97,7 +96,7 @@ class Poles:
         return Balls(self.centers, self.radii)
 
 
-def poles(points: ArrayLike, *, threads: Optional[int] = None,  # noqa: UP007
+def poles(points: ArrayLike, *, threads: int | None = None,
           box_scale: float = 2.0) -> Poles:
     """The two poles of every sample of a surface (the Amenta-Bern rule).
 
@@ -147,12 +146,12 @@ def poles(points: ArrayLike, *, threads: Optional[int] = None,  # noqa: UP007
     scale = float(box_scale)
     if not math.isfinite(scale) or scale < 1:
         raise InvalidInputError(f"box_scale must be a finite number >= 1, got {box_scale!r}")
-    d = _core.poles(p, _threads(threads), scale)
+    d = _core.poles(p, thread_count(threads), scale)
     return Poles(centers=d["centers"], radii=d["radii"], sample_poles=d["sample_poles"],
                  from_box=d["from_box"].view(np.bool_), points=p)
 
 
-def check_poles(p: np.ndarray, value: Any) -> Poles:
+def check_poles(p: Float64Array, value: object) -> Poles:
     """``value`` if it is a Poles record of the samples ``p``, else InvalidInputError."""
     if not isinstance(value, Poles):
         raise InvalidInputError(f"poles must be a Poles record, got {type(value).__name__}")

@@ -6,13 +6,9 @@ import numpy as np
 
 from ._errors import InvalidInputError
 from ._mesh import Mesh
+from ._validate import integer
 
 __all__ = ["icosphere", "torus"]
-
-
-def _check_count(value: object, name: str, least: int) -> None:
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < least:
-        raise InvalidInputError(f"{name} must be an integer >= {least}, got {value!r}")
 
 
 def torus(
@@ -41,8 +37,8 @@ def torus(
     Mesh
         major_segments * minor_segments vertices and quads, outward-oriented.
     """
-    _check_count(major_segments, "major_segments", 3)
-    _check_count(minor_segments, "minor_segments", 3)
+    integer(major_segments, "major_segments", minimum=3)
+    integer(minor_segments, "minor_segments", minimum=3)
     if not 0 < minor_radius < major_radius:
         raise InvalidInputError(
             f"torus needs 0 < minor_radius < major_radius, got {minor_radius}, {major_radius}"
@@ -56,7 +52,11 @@ def torus(
     ).reshape(-1, 3)
     i, j = np.meshgrid(np.arange(major_segments), np.arange(minor_segments), indexing="ij")
     i1, j1 = (i + 1) % major_segments, (j + 1) % minor_segments
-    at = lambda a, b: (a * minor_segments + b).reshape(-1)  # noqa: E731
+
+    def at(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        flat: np.ndarray = (a * minor_segments + b).reshape(-1)
+        return flat
+
     quads = np.stack([at(i, j), at(i1, j), at(i1, j1), at(i, j1)], axis=1)
     return Mesh(vertices, quads)
 
@@ -77,7 +77,7 @@ def icosphere(subdivisions: int = 3, radius: float = 1.0) -> Mesh:
     Mesh
         Outward-oriented, closed, genus 0.
     """
-    _check_count(subdivisions, "subdivisions", 0)
+    integer(subdivisions, "subdivisions", minimum=0)
     if not (np.isfinite(radius) and radius > 0):
         raise InvalidInputError(f"icosphere needs a finite radius > 0, got {radius}")
     t = (1 + 5**0.5) / 2

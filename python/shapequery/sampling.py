@@ -4,12 +4,10 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
-import numpy as np
-
 from . import _core
-from ._errors import InvalidInputError
 from ._mesh import as_mesh
-from ._typing import MeshLike
+from ._typing import Float64Array, Int64Array, MeshLike
+from ._validate import integer, rng_seed
 
 __all__ = ["SurfaceSamples", "sample_surface"]
 
@@ -23,8 +21,8 @@ class SurfaceSamples(NamedTuple):
     face_index : (count,) int64
     """
 
-    points: np.ndarray
-    face_index: np.ndarray
+    points: Float64Array
+    face_index: Int64Array
 
 
 def sample_surface(mesh: MeshLike, count: int, *, seed: int = 0) -> SurfaceSamples:
@@ -65,17 +63,7 @@ def sample_surface(mesh: MeshLike, count: int, *, seed: int = 0) -> SurfaceSampl
     True
     """
     m = as_mesh(mesh)
-    count = _integer(count, "count")
-    seed = _integer(seed, "seed")
-    if count < 0:
-        raise InvalidInputError(f"count must be >= 0, got {count}")
-    if not 0 <= seed < 2**64:
-        raise InvalidInputError(f"seed must be in [0, 2**64), got {seed}")
-    points, face_index = _core.sample_surface(*m._core_args, count, seed)
+    points, face_index = _core.sample_surface(
+        *m._core_args, integer(count, "count"), rng_seed(seed))
     return SurfaceSamples(points, face_index)
 
-
-def _integer(value: object, name: str) -> int:
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
-        raise InvalidInputError(f"{name} must be an integer, got {type(value).__name__}")
-    return int(value)

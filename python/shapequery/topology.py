@@ -3,12 +3,10 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, Optional
-
-import numpy as np
 
 from . import _core
 from ._mesh import as_mesh
+from ._typing import Int64Array, MeshLike
 
 __all__ = ["Topology", "topology"]
 
@@ -73,8 +71,8 @@ class Topology:
     is_edge_manifold: bool
     is_vertex_manifold: bool
     is_oriented: bool
-    genus: Optional[int]  # noqa: UP007 (dataclass field types are evaluated on 3.9)
-    face_components: np.ndarray
+    genus: int | None
+    face_components: Int64Array
 
     @property
     def is_manifold(self) -> bool:
@@ -82,7 +80,7 @@ class Topology:
         return self.is_edge_manifold and self.is_vertex_manifold
 
 
-def topology(mesh: Any) -> Topology:
+def topology(mesh: MeshLike) -> Topology:
     """Topology of a polygon mesh.
 
     Parameters

@@ -12,16 +12,15 @@ characteristic is the union's).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, Literal, Optional
+from typing import Literal
 
-import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _core
 from ._errors import InvalidInputError
 from ._shapes import SimplicialComplex
-from ._validate import choice, float_array, points_array
-from .diagrams import _threads
+from ._typing import Float64Array, Int64Array
+from ._validate import choice, float_array, integer, points_array, rng_seed, thread_count
 
 __all__ = [
     "UnionBoundaryDistance",
@@ -36,26 +35,12 @@ VolumeMethod = Literal["exact", "monte_carlo"]
 _METHOD = {"exact": 0, "monte_carlo": 1}
 
 
-def _balls(centers: ArrayLike, radii: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+def _balls(centers: ArrayLike, radii: ArrayLike) -> tuple[Float64Array, Float64Array]:
     c = points_array(centers, "centers")
     r = float_array(radii, "radii", columns=None)
     if r.shape != (c.shape[0],):
         raise InvalidInputError(f"radii must have shape ({c.shape[0]},), got {tuple(r.shape)}")
     return c, r
-
-
-def _count(value: Any, name: str, minimum: int) -> int:
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < minimum:
-        raise InvalidInputError(f"{name} must be an integer >= {minimum}, got {value!r}")
-    return int(value)
-
-
-def _seed(value: Any) -> int:
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not (
-        0 <= value < 2**64
-    ):
-        raise InvalidInputError(f"seed must be an integer in [0, 2**64), got {value!r}")
-    return int(value)
 
 
 @dataclass(frozen=True)
@@ -76,7 +61,7 @@ class UnionVolume:
 
     volume: float
     standard_error: float
-    ball_volumes: Optional[np.ndarray]  # noqa: UP007 (evaluated on 3.9)
+    ball_volumes: Float64Array | None
     method: str
 
 
@@ -87,7 +72,7 @@ def union_volume(
     method: VolumeMethod = "exact",
     samples: int = 1_000_000,
     seed: int = 0,
-    threads: Optional[int] = None,  # noqa: UP007
+    threads: int | None = None,
 ) -> UnionVolume:
     """Volume of the union of balls.
 
@@ -133,9 +118,9 @@ def union_volume(
     """
     m = choice(method, "method", _METHOD)
     c, r = _balls(centers, radii)
-    n_samples = _count(samples, "samples", 2)
+    n_samples = integer(samples, "samples", minimum=2)
     volume, error, per_ball = _core.union_volume(
-        c, r, m, n_samples, _seed(seed), _threads(threads)
+        c, r, m, n_samples, rng_seed(seed), thread_count(threads)
     )
     return UnionVolume(
         volume=float(volume),
@@ -145,7 +130,7 @@ def union_volume(
     )
 
 
-def union_distance(centers: ArrayLike, radii: ArrayLike, points: ArrayLike) -> np.ndarray:
+def union_distance(centers: ArrayLike, radii: ArrayLike, points: ArrayLike) -> Float64Array:
     """Signed distance from points to the boundary of a union of balls.
 
     Parameters
@@ -200,9 +185,9 @@ class UnionBoundaryDistance:
 
     max: float
     mean: float
-    points: np.ndarray
-    ball: np.ndarray
-    distances: np.ndarray
+    points: Float64Array
+    ball: Int64Array
+    distances: Float64Array
 
 
 def union_boundary_distance(
@@ -245,7 +230,7 @@ def union_boundary_distance(
     c, r = _balls(centers, radii)
     s = points_array(samples, "samples")
     mx, mean, points, ball, distances = _core.union_boundary_distance(
-        c, r, s, _count(per_ball, "per_ball", 1), _seed(seed)
+        c, r, s, integer(per_ball, "per_ball", minimum=1), rng_seed(seed)
     )
     return UnionBoundaryDistance(float(mx), float(mean), points, ball, distances)
 

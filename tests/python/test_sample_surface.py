@@ -126,7 +126,7 @@ def test_result_arrays() -> None:
 
 def test_bad_input() -> None:
     torus = sq.primitives.torus()
-    with pytest.raises(sq.InvalidInputError, match="^count must be >= 0"):
+    with pytest.raises(sq.InvalidInputError, match="^count must be an integer >= 0"):
         sq.sample_surface(torus, -1)
     with pytest.raises(sq.InvalidInputError, match="^count must be an integer"):
         sq.sample_surface(torus, 10.0)  # type: ignore[arg-type]

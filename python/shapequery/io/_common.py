@@ -15,6 +15,8 @@ from .._errors import InvalidInputError
 PathLike = Union[str, "os.PathLike[str]"]
 #: What every reader returns: vertices (n, 3) float64, offsets (m + 1,), indices (k,) int64.
 Arrays = tuple[np.ndarray, np.ndarray, np.ndarray]
+#: Text lines: (1-based line number, content).
+Lines = list[tuple[int, bytes]]
 
 
 def file_path(path: PathLike) -> str:
@@ -49,7 +51,8 @@ def resolve_format(path: str, file_format: str | None, formats: tuple[str, ...],
 def error(
     path: str, where: str, message: str, kind: type = InvalidInputError
 ) -> InvalidInputError:
-    return kind(f"{path}: {where}: {message}" if where else f"{path}: {message}")
+    made: InvalidInputError = kind(f"{path}: {where}: {message}" if where else f"{path}: {message}")
+    return made
 
 
 def line_of(data: bytes, pos: int) -> int:
@@ -66,7 +69,7 @@ def normalize_text(data: bytes) -> bytes:
     return data
 
 
-def content_lines(data: bytes, first_line: int = 1) -> list:
+def content_lines(data: bytes, first_line: int = 1) -> Lines:
     """(line number, text) of every line that is not blank."""
     return [
         (i, ln) for i, ln in enumerate(data.split(b"\n"), first_line) if ln and not ln.isspace()
@@ -83,7 +86,7 @@ def token_counts(text: bytes, n_lines: int) -> np.ndarray:
     return np.bincount(line, minlength=n_lines).astype(np.int64)
 
 
-def parse_tokens(tokens: list, dtype: type) -> np.ndarray:
+def parse_tokens(tokens: list[bytes], dtype: type) -> np.ndarray:
     """Byte-string tokens as numbers (ValueError for a bad one)."""
     if not tokens:
         return np.empty(0, dtype=dtype)
@@ -129,7 +132,7 @@ def parse_text(text: bytes, count: int, dtype: type) -> np.ndarray:
     return parse_tokens(tokens, dtype)
 
 
-def first_bad(tokens: list, convert: type) -> int:
+def first_bad(tokens: list[bytes], convert: type) -> int:
     for i, token in enumerate(tokens):
         try:
             convert(token)
@@ -193,7 +196,7 @@ class LayoutError(InvalidInputError):
 class Rows:
     """Text rows, one element per line; the tokens of all rows parsed at once."""
 
-    def __init__(self, path: str, rows: list, floats: bool) -> None:
+    def __init__(self, path: str, rows: Lines, floats: bool) -> None:
         self.path, self.rows = path, rows
         text = b"\n".join(ln for _, ln in rows)
         self.counts = token_counts(text, len(rows))
@@ -213,7 +216,7 @@ class Rows:
     def where(self, k: int) -> str:
         return f"line {self.rows[k][0]}"
 
-    def columns(self, columns: list, what: str) -> np.ndarray:
+    def columns(self, columns: list[int], what: str) -> np.ndarray:
         """Columns of a table whose rows have at least ``max(columns) + 1`` fields."""
         short = np.flatnonzero(self.counts <= max(columns))
         if short.size:
@@ -222,9 +225,10 @@ class Rows:
                 f"{self.path}: {self.where(k)}: {what} {k} has {int(self.counts[k])} fields, "
                 f"expected at least {max(columns) + 1}"
             )
-        return self.values[self.first[:, None] + np.asarray(columns)].astype(np.float64)
+        table: np.ndarray = self.values[self.first[:, None] + np.asarray(columns)]
+        return table.astype(np.float64)
 
-    def lists(self, column: int, trailing: int | None) -> tuple:
+    def lists(self, column: int, trailing: int | None) -> tuple[np.ndarray, np.ndarray]:
         """The list ``n v_1 .. v_n`` at ``column`` of every row, as CSR (offsets, values).
 
         ``trailing``: the exact number of fields after the list, or None for any.
@@ -265,7 +269,7 @@ class Rows:
                 raise error(self.path, self.where(k), f"{what} must be an integer")
 
 
-def format_rows(columns: list) -> bytes:
+def format_rows(columns: list[np.ndarray]) -> bytes:
     """ASCII rows, one per element, floats with 17 significant digits (exact round trip)."""
     if not columns or not len(columns[0]):
         return b""

@@ -36,9 +36,9 @@ _OBJ_CONTINUED = re.compile(rb"^[^\n]*\\[ \t]*\n(?:[^\n]*\\[ \t]*\n)*[^\n]*", re
 _OBJ_BACKSLASH_NEWLINE = re.compile(rb"\\[ \t]*\n")
 
 
-def _join_continued(m: re.Match) -> bytes:
+def _join_continued(m: re.Match[bytes]) -> bytes:
     # One line, followed by the newlines it lost, so later lines keep their numbers.
-    text = m.group(0)
+    text: bytes = m.group(0)
     return _OBJ_BACKSLASH_NEWLINE.sub(b" ", text) + b"\n" * text.count(b"\n")
 
 

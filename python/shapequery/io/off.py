@@ -10,6 +10,7 @@ from .._errors import InvalidInputError, NotSupportedError
 from ._common import (
     Arrays,
     LayoutError,
+    Lines,
     Rows,
     check_faces,
     content_lines,
@@ -63,7 +64,7 @@ def read_off(path: str, data: bytes) -> Arrays:
     return vertices, offsets, indices
 
 
-def _read_off_lines(path: str, content: list, nv: int, nf: int) -> Arrays:
+def _read_off_lines(path: str, content: Lines, nv: int, nf: int) -> Arrays:
     """One vertex or face per line; fields after the coordinates or the list are skipped."""
     if len(content) < nv + nf:
         raise LayoutError(
@@ -77,7 +78,7 @@ def _read_off_lines(path: str, content: list, nv: int, nf: int) -> Arrays:
     return vertices, offsets, indices
 
 
-def _read_off_tokens(path: str, content: list, nv: int, nf: int) -> Arrays:
+def _read_off_tokens(path: str, content: Lines, nv: int, nf: int) -> Arrays:
     """OFF as one token stream: 3 coordinates per vertex, then ``n i_1 .. i_n`` per face
     (indices not checked)."""
     tokens = [t for _, ln in content for t in ln.split()]

@@ -46,13 +46,13 @@ class _Element:
 
     def __init__(self, name: str, count: int, line: int) -> None:
         self.name, self.count, self.line = name, count, line
-        self.props: list = []  # (name, value type, list length type or None)
+        self.props: list[tuple[str, str, str | None]] = []  # name, value type, length type
 
     def index(self, name: str) -> int:
         return [p[0] for p in self.props].index(name)
 
     @property
-    def lists(self) -> list:
+    def lists(self) -> list[int]:
         return [i for i, p in enumerate(self.props) if p[2] is not None]
 
     def face_list(self) -> int:
@@ -61,11 +61,11 @@ class _Element:
             if wanted in names and self.props[names.index(wanted)][2] is not None:
                 return names.index(wanted)
         if len(self.lists) == 1:
-            return self.lists[0]
+            return int(self.lists[0])
         raise ValueError("the face element has no 'vertex_indices' list")
 
 
-def _ply_header(path: str, data: bytes) -> tuple:
+def _ply_header(path: str, data: bytes) -> tuple[str, list[_Element], int]:
     if not data.startswith(b"ply"):
         raise error(path, "line 1", "not a PLY file (it must start with 'ply')")
     end = re.search(rb"(?:^|\n)end_header[ \t]*\r?\n", data)
@@ -76,7 +76,7 @@ def _ply_header(path: str, data: bytes) -> tuple:
     except UnicodeDecodeError:
         raise error(path, "", "the PLY header is not ASCII") from None
     encoding = None
-    elements: list = []
+    elements: list[_Element] = []
     for lineno, line in enumerate(header[1:], start=2):
         words = line.split()
         if not words or words[0] in ("comment", "obj_info"):
@@ -141,9 +141,12 @@ def read_ply(path: str, data: bytes) -> Arrays:
     return vertices, offsets, indices
 
 
-def _ply_ascii(path: str, data: bytes, start: int, elements: list, vertex, face) -> dict:
+def _ply_ascii(
+    path: str, data: bytes, start: int, elements: list[_Element], vertex: _Element | None,
+    face: _Element | None,
+) -> dict[str, Any]:
     content = content_lines(data[start:].replace(b"\r", b""), line_of(data, start))
-    out: dict = {"where": lambda k: f"face {k}"}
+    out: dict[str, Any] = {"where": lambda k: f"face {k}"}
     at = 0
     for el in elements:
         rows, at = content[at : at + el.count], at + el.count
@@ -180,10 +183,11 @@ def _ply_ascii(path: str, data: bytes, start: int, elements: list, vertex, face)
 
 
 def _ply_binary(
-    path: str, data: bytes, pos: int, elements: list, vertex, face, encoding: str
-) -> dict:
+    path: str, data: bytes, pos: int, elements: list[_Element], vertex: _Element | None,
+    face: _Element | None, encoding: str,
+) -> dict[str, Any]:
     endian = "<" if encoding == "binary_little_endian" else ">"
-    out: dict = {}
+    out: dict[str, Any] = {}
     for el in elements:
         if el.count == 0:
             continue
@@ -244,16 +248,18 @@ def _row_layout(path: str, data: bytes, pos: int, el: _Element, endian: str) -> 
 
 
 def _ply_ragged(
-    path: str, data: bytes, pos: int, el: _Element, vertex, face, endian: str, out: dict
+    path: str, data: bytes, pos: int, el: _Element, vertex: _Element | None,
+    face: _Element | None, endian: str, out: dict[str, Any],
 ) -> int:
     size = [int(p[1][1]) for p in el.props]  # bytes of a scalar, or of one list value
-    row_start: list = []  # of every row (vertex element only)
-    list_start: list = []  # of the first value of the face list, row by row
-    list_len: list = []
+    row_start: list[int] = []  # of every row (vertex element only)
+    list_start: list[int] = []  # of the first value of the face list, row by row
+    list_len: list[int] = []
     target = el.face_list() if el is face else -1
     if len(el.lists) == 1 and el is not vertex:  # the usual layout, unrolled
         i = el.lists[0]
         count_type = el.props[i][2]
+        assert count_type is not None  # i is a list property
         pre, count_size, post = sum(size[:i]), int(count_type[1]), sum(size[i + 1 :])
         step, value_size, first = pre + count_size + post, size[i], pre + count_size
         unpack = struct.Struct(endian + _STRUCT[count_type]).unpack_from
@@ -326,7 +332,8 @@ def _gather(data: bytes, starts: np.ndarray, dtype: str) -> np.ndarray:
     dt = np.dtype(dtype)
     # element j of this unaligned, read-only view is the value starting at byte j
     every_byte = np.ndarray((max(len(data) - dt.itemsize + 1, 0),), dt, data, strides=(1,))
-    return every_byte[starts]
+    values: np.ndarray = every_byte[starts]
+    return values
 
 
 _NUMPY_TO_PLY = {

@@ -142,7 +142,8 @@ def _check_solids(path: str, words: np.ndarray, lines: np.ndarray) -> np.ndarray
     if depth[-1]:
         raise error(path, f"line {int(lines[-1])}",
                     "the file ends early (truncated): no 'endsolid'")
-    return inside
+    kept: np.ndarray = inside
+    return kept
 
 
 def _merge(path: str, corners: np.ndarray, line: Callable[[int], str] | None) -> Arrays:

@@ -9,6 +9,8 @@ import numpy as np
 
 from .._errors import InvalidInputError
 from .._mesh import as_mesh
+from .._shapes import SimplicialComplex
+from .._typing import HasCentersAndRadii, MeshLike
 from .._validate import choice, float_array
 from ._common import PathLike, file_path, resolve_format
 from .off import write_off
@@ -23,7 +25,7 @@ _ENCODINGS = {"binary": 0, "ascii": 1}
 
 def save(
     path: PathLike,
-    mesh: Any,
+    mesh: MeshLike,
     *,
     file_format: str | None = None,
     encoding: PlyEncoding = "binary",
@@ -72,7 +74,7 @@ def save(
 
 def save_balls(
     path: PathLike,
-    balls: Any,
+    balls: HasCentersAndRadii,
     *,
     properties: dict[str, Any] | None = None,
     encoding: PlyEncoding = "binary",
@@ -131,7 +133,7 @@ def save_balls(
 
 def save_complex(
     path: PathLike,
-    complex: Any,
+    complex: SimplicialComplex,
     *,
     file_format: str | None = None,
     encoding: PlyEncoding = "binary",
