@@ -166,6 +166,20 @@ def main() -> int:
               lambda cr: {"radius": float(cr[1])}, pr)
     cases.append(c)
 
+    n = size(10**7)
+    plane = np.random.default_rng(1).normal(size=(n, 2))  # its own generator: the other inputs stay
+    c = Case("min_circle", f"minimal enclosing circle of {n} normal points in the plane")
+    print(f"\n{c.description}")
+    c.run("shapequery minimal_enclosing_circle", lambda: sq.minimal_enclosing_circle(plane),
+          ball_answer, r)
+    if miniball:
+        c.run("miniball (Gaertner C++)", lambda: miniball.Miniball(plane),
+              lambda m: {"radius": float(m.squared_radius()) ** 0.5}, pr)
+    if trimesh:
+        c.run("trimesh minimum_nsphere", lambda: trimesh.nsphere.minimum_nsphere(plane),
+              lambda cr: {"radius": float(cr[1])}, pr)
+    cases.append(c)
+
     obb_inputs = [("obb_ball", f"oriented bounding box of {size(10**5)} points in a ball", ball(rng, size(10**5)))]
     mesh_path = Path(args.mesh)
     if mesh_path.is_file() and trimesh:

@@ -1,5 +1,5 @@
 #!/usr/bin/env python
-"""Benchmark mass_properties and contains against trimesh and libigl.
+"""Benchmark mass_properties, contains, centroid and winding_number against trimesh and libigl.
 
     python benchmarks/bench_mass_properties.py [--mesh PATH | --icosphere N]
         [--points N] [--repeat N] [--peer-repeat N] [--contains-repeat N] [--json OUT]
@@ -8,7 +8,8 @@ On the same arrays in one process: ``sq.mass_properties`` (with each closure che
 against ``trimesh.Trimesh(...).mass_properties`` and ``igl.moments``, plus the streaming
 floor (``V.sum() + F.sum()``); ``sq.contains`` on ``--points`` random points of the
 bounding box against ``trimesh.Trimesh(...).contains`` and
-``igl.fast_winding_number(...) > 0.5``. Prints the answers' agreement, a table with the
+``igl.fast_winding_number(...) > 0.5``; ``sq.centroid`` (each method) against trimesh's
+``center_mass`` and ``sq.winding_number`` against ``igl.fast_winding_number``. Prints the answers' agreement, a table with the
 peer/shapequery ratios and PASS/FAIL lines for the targets. See benchmarks/README.md.
 """
 
@@ -161,6 +162,30 @@ def main(argv=None) -> int:
         print(f"  {label:<40} {t.best:9.2f} s{'*' if t.cpu_per_wall > 1.25 else ' '}"
               f" {t.best / base:8.1f}x shapequery's time")
 
+    # ------------------------------------------------------------------ centroid, winding_number
+    # the lecture's centroid methods against trimesh's centre of mass; winding numbers of
+    # the first --points // 10 query points against libigl's fast winding number
+    gcalls = {f"sq.centroid[{m}]": (lambda _, m=m: sq.centroid(mesh, method=m), None)
+              for m in ("volume", "surface", "vertices", "monte_carlo")}
+    if tm is not None:
+        gcalls["trimesh center_mass"] = (lambda t: t.center_mass,
+                                         lambda: tm.Trimesh(V, F, process=False))
+    Pw = np.ascontiguousarray(P[: max(args.points // 10, 1)])
+    gcalls["sq.winding_number"] = (lambda _: sq.winding_number(mesh, Pw), None)
+    if igl is not None:
+        gcalls["igl.fast_winding_number"] = (lambda _: igl.fast_winding_number(V, F, Pw), None)
+    gen = measure_interleaved(gcalls, args.repeat, {k: peer_repeat for k in gcalls
+                                                    if not k.startswith("sq")})
+    if tm is not None:
+        checks.append(("centroid (volume) vs trimesh center_mass", float(np.abs(
+            gen["sq.centroid[volume]"].result.point - gen["trimesh center_mass"].result).max())))
+    if igl is not None:
+        checks.append(("winding_number vs igl.fast_winding_number (max abs)", float(np.abs(
+            gen["sq.winding_number"].result - gen["igl.fast_winding_number"].result).max())))
+    print(f"\ncentroid and winding_number ({len(Pw)} points)   best ms")
+    for key, t in gen.items():
+        print(f"  {key:<40} {ms(t)}")
+
     print("\nagreement")
     for label, value in checks:
         print(f"  {label:<60} {value:.3g}")
@@ -188,6 +213,7 @@ def main(argv=None) -> int:
             "points": args.points,
             "mass_properties": {k: t.as_json() for k, t in mass.items()},
             "contains": {k: t.as_json() for k, t in cont.items()},
+            "centroid_winding_number": {k: t.as_json() for k, t in gen.items()},
             "checks": {label: value for label, value in checks},
             "targets": [{"target": l, "value": r, "pass": ok} for l, r, ok in results],
             "load": [load_start, load_end],

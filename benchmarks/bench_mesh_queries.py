@@ -267,6 +267,8 @@ CASE_KEYS = [f"vertex_normals[{w}]" for w in NORMAL_WEIGHTINGS] + [
     "topology",
     "face_normals",
     "face_areas",
+    "vertex_areas[voronoi]",
+    "gaussian_curvature[voronoi]",
 ]
 
 
@@ -434,6 +436,21 @@ def build_cases(mesh, peers: dict) -> list:
             "igl.doublearea(V, F)  (twice the areas)", lambda _: igl.doublearea(Vw, Fw)
         )
     cases.append(c)
+
+    # no peer: libigl's and trimesh's "gaussian curvature" are the angle deficits above
+    voronoi, gauss_bonnet = _core.VertexArea.voronoi, _core.BoundaryRule.gauss_bonnet
+    cases.append(Case(
+        "vertex_areas[voronoi]",
+        "sq.vertex_areas(mesh)",
+        lambda _: sq.vertex_areas(mesh),
+        lambda _: _core.vertex_areas(V, None, F, voronoi),
+    ))
+    cases.append(Case(
+        "gaussian_curvature[voronoi]",
+        "sq.gaussian_curvature(mesh)",
+        lambda _: sq.gaussian_curvature(mesh),
+        lambda _: _core.gaussian_curvature(V, None, F, voronoi, gauss_bonnet),
+    ))
     assert [c.key for c in cases] == CASE_KEYS
     return cases
 
