@@ -94,7 +94,7 @@ def calls(path: str, name: str, prefix: str = "") -> bool:
 
 def benchmarks_calling(name: str) -> list[str]:
     return [path.relative_to(ROOT).as_posix() for path in sorted((ROOT / "benchmarks").glob("*.py"))
-            if re.search(rf"\bsq\.{name}\b", path.read_text())]
+            if re.search(rf"\bsq\.{name}\s*[(,]", path.read_text())]
 
 
 def test_the_queries_are_found() -> None:
@@ -261,9 +261,12 @@ def test_every_module_imports_first_in_a_fresh_interpreter() -> None:
     names = sorted(MODULES)
     script = "import importlib, sys; importlib.import_module(sys.argv[1])"
     failed = {}
-    for name in names:
-        run = subprocess.run([sys.executable, "-c", script, name], capture_output=True,
-                             text=True, cwd=ROOT)
-        if run.returncode:
-            failed[name] = run.stderr.strip().splitlines()[-1]
+    for start in range(0, len(names), 4):  # four interpreters at a time
+        runs = {name: subprocess.Popen([sys.executable, "-c", script, name], cwd=ROOT,
+                                       stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                                       text=True) for name in names[start:start + 4]}
+        for name, run in runs.items():
+            _, err = run.communicate()
+            if run.returncode:
+                failed[name] = err.strip().splitlines()[-1]
     assert not failed, failed
