@@ -284,7 +284,6 @@ def centroid(
     Examples
     --------
     >>> import numpy as np
-from numpy.typing import ArrayLike
     >>> import shapequery as sq
     >>> mesh = sq.primitives.torus()
     >>> bool(np.allclose(sq.centroid(mesh).point, 0, atol=1e-12))
