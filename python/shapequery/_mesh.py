@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, cast
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -172,11 +172,10 @@ def as_mesh(mesh: MeshLike, name: str = "mesh") -> Mesh:
     """A Mesh from a Mesh, anything with ``.vertices`` and ``.faces``, or a (vertices, faces) pair."""
     if isinstance(mesh, Mesh):
         return mesh
-    if isinstance(mesh, (tuple, list)):
-        if len(mesh) == 2:
-            return Mesh(mesh[0], mesh[1])
-    elif hasattr(mesh, "vertices") and hasattr(mesh, "faces"):
-        return Mesh.from_trimesh(mesh)
+    if hasattr(mesh, "vertices") and hasattr(mesh, "faces"):
+        return Mesh.from_trimesh(cast("HasVerticesAndFaces", mesh))
+    if isinstance(mesh, (tuple, list)) and len(mesh) == 2:
+        return Mesh(mesh[0], mesh[1])
     raise InvalidInputError(
         f"{name} must be a shapequery.Mesh, a trimesh.Trimesh or a (vertices, faces) pair, "
         f"got {type(mesh).__name__}"
