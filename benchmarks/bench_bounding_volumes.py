@@ -152,32 +152,30 @@ def main() -> int:
 
     n = size(10**7)
     pts = rng.normal(size=(n, 3))
+    ball_answer = lambda b: {"radius": float(b.radius)}  # noqa: E731
+
+    def peer_balls(c: Case, pts: np.ndarray) -> None:
+        if miniball:
+            c.run("miniball (Gaertner C++)", lambda: miniball.Miniball(pts),
+                  lambda m: {"radius": float(m.squared_radius()) ** 0.5}, pr)
+        if trimesh:
+            c.run("trimesh minimum_nsphere", lambda: trimesh.nsphere.minimum_nsphere(pts),
+                  lambda cr: {"radius": float(cr[1])}, pr)
+
     c = Case("min_ball", f"minimal enclosing ball of {n} normal points")
     print(f"\n{c.description}")
-    ball_answer = lambda b: {"radius": float(b.radius)}  # noqa: E731
     c.run("shapequery minimal_enclosing_ball", lambda: sq.minimal_enclosing_ball(pts), ball_answer, r)
     c.run("streaming floor (shapequery aabb)", lambda: sq.aabb(pts), lambda b: {}, r)
     c.run("shapequery bounding_sphere (ritter)", lambda: sq.bounding_sphere(pts), ball_answer, r)
-    if miniball:
-        c.run("miniball (Gaertner C++)", lambda: miniball.Miniball(pts),
-              lambda m: {"radius": float(m.squared_radius()) ** 0.5}, pr)
-    if trimesh:
-        c.run("trimesh minimum_nsphere", lambda: trimesh.nsphere.minimum_nsphere(pts),
-              lambda cr: {"radius": float(cr[1])}, pr)
+    peer_balls(c, pts)
     cases.append(c)
 
-    n = size(10**7)
     plane = np.random.default_rng(1).normal(size=(n, 2))  # its own generator: the other inputs stay
     c = Case("min_circle", f"minimal enclosing circle of {n} normal points in the plane")
     print(f"\n{c.description}")
     c.run("shapequery minimal_enclosing_circle", lambda: sq.minimal_enclosing_circle(plane),
           ball_answer, r)
-    if miniball:
-        c.run("miniball (Gaertner C++)", lambda: miniball.Miniball(plane),
-              lambda m: {"radius": float(m.squared_radius()) ** 0.5}, pr)
-    if trimesh:
-        c.run("trimesh minimum_nsphere", lambda: trimesh.nsphere.minimum_nsphere(plane),
-              lambda cr: {"radius": float(cr[1])}, pr)
+    peer_balls(c, plane)
     cases.append(c)
 
     obb_inputs = [("obb_ball", f"oriented bounding box of {size(10**5)} points in a ball", ball(rng, size(10**5)))]
