@@ -43,7 +43,7 @@ python -m pip uninstall -q -y shapequery >/dev/null 2>&1 || true
 python -m pip install -q "$wheel[test,docs]"
 
 step "mypy"
-python -m mypy python/shapequery --ignore-missing-imports
+python -m mypy python/shapequery
 
 step "pytest"
 # The consumer test runs in the fresh venv below, against the same wheel.

@@ -14,15 +14,22 @@ import time
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
-from typing import Any, TextIO, TypeVar
+from typing import TextIO, TypeVar
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ._errors import DegenerateInputError
 from ._mesh import Mesh
 from ._shapes import Balls, SimplicialComplex
-from ._typing import MeshLike
+from ._typing import Float64Array, Int8Array, MeshLike
 from ._validate import points_array
+from .crust import power_crust
+from .io import save, save_balls, save_complex
+from .poles import Poles
+from .poles import poles as compute_poles
+from .topology import topology
+from .union import dual_shape
 
 __all__ = ["MedialAxis", "medial_axis"]
 
@@ -62,10 +69,10 @@ class MedialAxis:
         Seconds per stage, in order.
     """
 
-    points: np.ndarray
-    poles: Any
-    labels: np.ndarray
-    confidence: np.ndarray
+    points: Float64Array
+    poles: Poles
+    labels: Int8Array
+    confidence: Float64Array
     label_method: str
     inner_balls: Balls
     power_shape: SimplicialComplex
@@ -83,8 +90,6 @@ class MedialAxis:
 
         Shared by ``shapequery medial-axis`` and ``shapequery report``.
         """
-        from .topology import topology
-
         labels = self.labels
         t = topology(self.crust)
         genus = t.genus if t.genus is not None else "undefined"
@@ -116,8 +121,6 @@ class MedialAxis:
         dict of str to str
             File kind -> path written.
         """
-        from .io import save, save_balls, save_complex
-
         os.makedirs(outdir, exist_ok=True)
         paths = {k: os.path.join(os.fspath(outdir), f"{k}.ply")
                  for k in ("inner_balls", "poles", "power_shape", "dual_shape", "crust")}
@@ -132,10 +135,10 @@ class MedialAxis:
 
 
 def medial_axis(
-    points: Any,
+    points: ArrayLike,
     *,
     mesh: MeshLike | None = None,
-    normals: Any = None,
+    normals: ArrayLike | None = None,
     threads: int | None = None,
     progress: bool | TextIO = False,
 ) -> MedialAxis:
@@ -178,16 +181,12 @@ def medial_axis(
     >>> ma.dual_shape.euler_characteristic, sq.topology(ma.crust).genus   # a solid torus
     (0, 1)
     """
-    from .crust import power_crust
-    from .medial import poles as compute_poles
-    from .union import dual_shape
-
     samples = points_array(points, "points")
     stream: TextIO | None = None
     if progress is True:
         stream = sys.stderr
     elif progress:
-        stream = progress  # type: ignore[assignment]
+        stream = progress
     timings: dict[str, float] = {}
     stages = 4
 
@@ -220,7 +219,7 @@ def medial_axis(
                       crust.power_shape, dual, crust.mesh, timings)
 
 
-def _empty_complex(points: np.ndarray) -> SimplicialComplex:
+def _empty_complex(points: Float64Array) -> SimplicialComplex:
     return SimplicialComplex(points, np.zeros(0, np.int64), np.zeros((0, 2), np.int64),
                              np.zeros((0, 3), np.int64), np.zeros((0, 4), np.int64))
 
