@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 root=$(pwd)
 build=${SHAPEQUERY_TEST_BUILD:-$root/build/tests}
 jobs=$(nproc 2>/dev/null || echo 2)
-export CMAKE_BUILD_PARALLEL_LEVEL=$jobs
+export CMAKE_BUILD_PARALLEL_LEVEL=$jobs PIP_ROOT_USER_ACTION=ignore PIP_DISABLE_PIP_VERSION_CHECK=1
 start=$SECONDS
 step() { echo "== $1 ($((SECONDS - start)) s)"; }
 

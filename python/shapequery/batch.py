@@ -246,7 +246,7 @@ def _aabb(f: _File) -> list[Any]:
 
 
 def _medial_axis(f: _File) -> list[Any]:
-    from .pipeline import medial_axis
+    from .medial_axis import medial_axis
     from .sampling import sample_surface
 
     points = sample_surface(f.mesh, MEDIAL_SAMPLES, seed=0).points

@@ -48,6 +48,8 @@ PYTHON_ONLY = {
     "save_complex": "save",
     # the conversion every query starts with
     "as_mesh": "mesh",
+    # many files through dask.distributed, each file through the queries above
+    "batch": "batch",
 }
 
 
