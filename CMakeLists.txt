@@ -176,6 +176,7 @@ if(SHAPEQUERY_BUILD_PYTHON)
   find_package(pybind11 CONFIG REQUIRED)
   pybind11_add_module(_core
     cpp/bindings/module.cpp
+    cpp/bindings/records.cpp
     cpp/bindings/bind_mesh.cpp
     cpp/bindings/bind_face_normals.cpp
     cpp/bindings/bind_vertex_normals.cpp

@@ -8,8 +8,7 @@ void bind_aabb(py::module_& m) {
       "aabb",
       [](const CArray<double>& points) {
         const PointsView view = as_points_view(points, "points");
-        const AxisAlignedBox b = without_gil([&] { return aabb(view); });
-        return py::make_tuple(b.lower, b.upper);
+        return without_gil([&] { return aabb(view); });
       },
       py::arg("points").noconvert());
 }

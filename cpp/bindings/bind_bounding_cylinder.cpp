@@ -10,8 +10,7 @@ void bind_bounding_cylinder(py::module_& m) {
         const PointsView view = as_points_view(points, "points");
         BoundingCylinderOptions options;
         if (axis) options.has_axis = true, options.axis = *axis;
-        const Cylinder c = without_gil([&] { return bounding_cylinder(view, options); });
-        return py::make_tuple(c.center, c.axis, c.radius, c.height);
+        return without_gil([&] { return bounding_cylinder(view, options); });
       },
       py::arg("points").noconvert(), py::arg("axis").none(true));
 }

@@ -11,8 +11,7 @@ void bind_bounding_sphere(py::module_& m) {
       "bounding_sphere",
       [](const CArray<double>& points, SphereMethod method) {
         const PointsView view = as_points_view(points, "points");
-        const Ball b = without_gil([&] { return bounding_sphere(view, {method}); });
-        return py::make_tuple(b.center, b.radius);
+        return without_gil([&] { return bounding_sphere(view, {method}); });
       },
       py::arg("points").noconvert(), py::arg("method"));
 }

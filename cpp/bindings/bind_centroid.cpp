@@ -15,15 +15,7 @@ void bind_centroid(py::module_& m) {
          const CArray<std::int64_t>& indices, CentroidMethod method, index_t samples,
          std::uint64_t seed, Closure closure) {
         const MeshView mesh = as_mesh_view(vertices, offsets, indices);
-        const Centroid c =
-            without_gil([&] { return centroid(mesh, {method, samples, seed, closure}); });
-        py::dict d;
-        d["point"] = to_numpy(std::vector<double>(c.point.begin(), c.point.end()));
-        d["standard_error"] =
-            to_numpy(std::vector<double>(c.standard_error.begin(), c.standard_error.end()));
-        d["samples"] = c.samples;
-        d["inside"] = c.inside;
-        return d;
+        return without_gil([&] { return centroid(mesh, {method, samples, seed, closure}); });
       },
       SHAPEQUERY_MESH_ARGS, py::arg("method"), py::arg("samples"), py::arg("seed"),
       py::arg("closure"));

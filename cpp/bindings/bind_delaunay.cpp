@@ -1,4 +1,4 @@
-#include "diagrams.hpp"
+#include "common.hpp"
 #include "shapequery/delaunay.hpp"
 
 namespace shapequery::bindings {
@@ -8,8 +8,7 @@ void bind_delaunay(py::module_& m) {
       "delaunay",
       [](const CArray<double>& points, int threads) {
         const PointsView view = as_points_view(points, "points", {2, 3});
-        Triangulation t = without_gil([&] { return delaunay(view, {threads}); });
-        return triangulation_dict(std::move(t));
+        return without_gil([&] { return delaunay(view, {threads}); });
       },
       py::arg("points").noconvert(), py::arg("threads"));
   m.def(

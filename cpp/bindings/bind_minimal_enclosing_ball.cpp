@@ -8,19 +8,14 @@ void bind_minimal_enclosing_ball(py::module_& m) {
       "minimal_enclosing_ball",
       [](const CArray<double>& points) {
         const PointsView view = as_points_view(points, "points");
-        Ball b = without_gil([&] { return minimal_enclosing_ball(view); });
-        return py::make_tuple(b.center, b.radius, to_numpy(std::move(b.support)));
+        return without_gil([&] { return minimal_enclosing_ball(view); });
       },
       py::arg("points").noconvert());
   m.def(
       "minimal_enclosing_ball_of_balls",
       [](const CArray<double>& centers, const CArray<double>& radii) {
-        const PointsView view = as_points_view(centers, "centers");
-        if (radii.ndim() != 1) throw InvalidInput("radii must be one-dimensional");
-        const double* r = radii.data();
-        const index_t nr = radii.shape(0);
-        Ball b = without_gil([&] { return minimal_enclosing_ball(view, r, nr); });
-        return py::make_tuple(b.center, b.radius, to_numpy(std::move(b.support)));
+        const BallsView balls = as_balls_view(centers, radii);
+        return without_gil([&] { return minimal_enclosing_ball(balls); });
       },
       py::arg("centers").noconvert(), py::arg("radii").noconvert());
 }

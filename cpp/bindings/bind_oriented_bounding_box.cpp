@@ -13,9 +13,7 @@ void bind_oriented_bounding_box(py::module_& m) {
       "oriented_bounding_box",
       [](const CArray<double>& points, BoxMethod method) {
         const PointsView view = as_points_view(points, "points");
-        const OrientedBox b = without_gil([&] { return oriented_bounding_box(view, {method}); });
-        std::vector<double> axes(b.axes.begin(), b.axes.end());
-        return py::make_tuple(b.center, to_numpy(std::move(axes), {3, 3}), b.extents, b.volume);
+        return without_gil([&] { return oriented_bounding_box(view, {method}); });
       },
       py::arg("points").noconvert(), py::arg("method"));
 }

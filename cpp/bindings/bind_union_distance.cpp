@@ -3,36 +3,22 @@
 
 namespace shapequery::bindings {
 
-namespace {
-const double* radii_of(const CArray<double>& radii, index_t n) {
-  if (radii.ndim() != 1 || radii.shape(0) != n)
-    throw InvalidInput("radii must have shape (" + std::to_string(n) + ",)");
-  return radii.data();
-}
-}  // namespace
-
 void bind_union_distance(py::module_& m) {
   m.def(
       "union_distance",
       [](const CArray<double>& centers, const CArray<double>& radii, const CArray<double>& points) {
-        const PointsView c = as_points_view(centers, "centers");
-        const double* r = radii_of(radii, c.n);
+        const BallsView balls = as_balls_view(centers, radii);
         const PointsView p = as_points_view(points, "points");
-        std::vector<double> d = without_gil([&] { return union_distance(c, r, p); });
-        return to_numpy(std::move(d));
+        return to_numpy(without_gil([&] { return union_distance(balls, p); }));
       },
       py::arg("centers").noconvert(), py::arg("radii").noconvert(), py::arg("points").noconvert());
   m.def(
       "union_boundary_distance",
       [](const CArray<double>& centers, const CArray<double>& radii, const CArray<double>& samples,
          std::int64_t per_ball, std::uint64_t seed) {
-        const PointsView c = as_points_view(centers, "centers");
-        const double* r = radii_of(radii, c.n);
+        const BallsView balls = as_balls_view(centers, radii);
         const PointsView s = as_points_view(samples, "samples");
-        UnionBoundaryDistance u =
-            without_gil([&] { return union_boundary_distance(c, r, s, {per_ball, seed}); });
-        return py::make_tuple(u.max, u.mean, to_numpy(std::move(u.points)),
-                              to_numpy(std::move(u.ball)), to_numpy(std::move(u.distances)));
+        return without_gil([&] { return union_boundary_distance(balls, s, {per_ball, seed}); });
       },
       py::arg("centers").noconvert(), py::arg("radii").noconvert(),
       py::arg("samples").noconvert(), py::arg("per_ball"), py::arg("seed"));

@@ -11,8 +11,7 @@ void bind_voronoi(py::module_& m) {
          const std::optional<CArray<double>>& halfspaces) {
         const PointsView view = as_points_view(points, "points", {2, 3});
         const VoronoiOptions options = voronoi_options(threads, lo, hi, halfspaces, view.dim);
-        PowerDiagram p = without_gil([&] { return voronoi(view, options); });
-        return diagram_dict(std::move(p));
+        return without_gil([&] { return voronoi(view, options); });
       },
       py::arg("points").noconvert(), py::arg("threads"), SHAPEQUERY_BOUNDS_ARGS);
 }

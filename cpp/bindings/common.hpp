@@ -1,11 +1,14 @@
 // Conversions shared by the bindings: numpy arrays in as views (no copy, no
-// cast: the Python layer canonicalises), owning results out without a copy.
+// cast: the Python layer canonicalises), owning results out without a copy:
+// a result record becomes a Python object of its bound class (records.cpp),
+// whose array properties are numpy views of the record's own storage.
 #pragma once
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <array>
 #include <cstdint>
 #include <initializer_list>
 #include <optional>
@@ -44,6 +47,76 @@ py::array_t<T> to_numpy(Matrix<T, Cols>&& matrix) {
   const auto rows = static_cast<py::ssize_t>(matrix.rows);
   return to_numpy(std::move(matrix.data), {rows, static_cast<py::ssize_t>(Cols)});
 }
+
+/// A numpy array over `data` without a copy; `owner` (the Python object that
+/// holds the record) becomes its base, so the storage lives as long as the array.
+template <class T>
+py::array_t<T> view_of(const py::handle& owner, const T* data, std::vector<py::ssize_t> shape) {
+  return py::array_t<T>(std::move(shape), data, owner);
+}
+
+// pybind11's classes are hidden; a class derived from one must be too.
+#if defined(__GNUC__) || defined(__clang__)
+#define SHAPEQUERY_HIDDEN __attribute__((visibility("hidden")))
+#else
+#define SHAPEQUERY_HIDDEN
+#endif
+
+/// py::class_ for a result record: every field read-only, arrays as views.
+template <class Record>
+class SHAPEQUERY_HIDDEN RecordClass : public py::class_<Record> {
+ public:
+  RecordClass(py::handle scope, const char* name) : py::class_<Record>(scope, name) {}
+
+  /// A scalar, or a nested record (kept alive by and keeping alive its parent).
+  template <class T>
+  RecordClass& value(const char* name, T Record::*field) {
+    this->def_readonly(name, field);
+    return *this;
+  }
+  /// A computed property: fn(self) or fn(const Record&).
+  template <class Fn>
+  RecordClass& property(const char* name, Fn&& fn) {
+    this->def_property_readonly(name, std::forward<Fn>(fn));
+    return *this;
+  }
+  template <class T, int Cols>
+  RecordClass& matrix(const char* name, Matrix<T, Cols> Record::*field) {
+    this->def_property_readonly(name, [field](const py::object& self) {
+      const Matrix<T, Cols>& m = self.cast<const Record&>().*field;
+      return view_of(self, m.data.data(), {static_cast<py::ssize_t>(m.rows), Cols});
+    });
+    return *this;
+  }
+  template <class T>
+  RecordClass& vector(const char* name, std::vector<T> Record::*field) {
+    this->def_property_readonly(name, [field](const py::object& self) {
+      const std::vector<T>& v = self.cast<const Record&>().*field;
+      return view_of(self, v.data(), {static_cast<py::ssize_t>(v.size())});
+    });
+    return *this;
+  }
+  /// A fixed-size field, as a vector or (with `shape`) a small matrix.
+  template <class T, std::size_t N>
+  RecordClass& array(const char* name, std::array<T, N> Record::*field,
+                     std::vector<py::ssize_t> shape = {static_cast<py::ssize_t>(N)}) {
+    this->def_property_readonly(name, [field, shape](const py::object& self) {
+      return view_of(self, (self.cast<const Record&>().*field).data(), shape);
+    });
+    return *this;
+  }
+  /// A variable-width table stored flat: `columns(record)` values per row.
+  template <class T, class Columns>
+  RecordClass& table(const char* name, std::vector<T> Record::*field, Columns columns) {
+    this->def_property_readonly(name, [field, columns](const py::object& self) {
+      const Record& r = self.cast<const Record&>();
+      const std::vector<T>& v = r.*field;
+      const auto k = static_cast<py::ssize_t>(columns(r));
+      return view_of(self, v.data(), {k > 0 ? static_cast<py::ssize_t>(v.size()) / k : 0, k});
+    });
+    return *this;
+  }
+};
 
 /// Checks dimensions only (contents are checked by the core's check_mesh) and
 /// returns a view over the caller's memory; the arrays must outlive the call.
@@ -85,6 +158,24 @@ inline PointsView as_points_view(const CArray<double>& points, const char* name,
     throw InvalidInput(std::string(name) + " must have shape (n, " + allowed + ")");
   }
   return points_view(points.data(), points.shape(0), static_cast<int>(points.shape(1)));
+}
+
+/// A view of a 1-D array with one entry per point, ball or pole (`per` names
+/// it, as in the core's check_length message); `n` is the required length.
+template <class T>
+VectorView<T> vector_of(const CArray<T>& values, index_t n, const char* name, const char* per) {
+  if (values.ndim() != 1)
+    throw InvalidInput(std::string(name) + " must have shape (" + std::to_string(n) +
+                       ",): one entry per " + per + ", got " + std::to_string(values.ndim()) +
+                       " dimensions");
+  check_length(name, n, per, values.shape(0));
+  return VectorView<T>{values.data(), values.shape(0)};
+}
+
+/// Balls from (n, 3) centres and (n,) radii.
+inline BallsView as_balls_view(const CArray<double>& centers, const CArray<double>& radii) {
+  const PointsView c = as_points_view(centers, "centers");
+  return BallsView{c, vector_of(radii, c.n, "radii", "center")};
 }
 
 /// Runs fn() with the GIL released; the core touches no Python objects.

@@ -4,6 +4,7 @@
 namespace py = pybind11;
 
 namespace shapequery::bindings {
+void bind_records(py::module_& m);
 void bind_mesh(py::module_& m);
 void bind_face_normals(py::module_& m);
 void bind_vertex_normals(py::module_& m);
@@ -38,6 +39,7 @@ PYBIND11_MODULE(_core, m, py::mod_gil_not_used()) {
   m.doc() = "shapequery's private C++ core; use the shapequery package instead.";
   m.attr("__version__") = SHAPEQUERY_VERSION;
   using namespace shapequery::bindings;
+  bind_records(m);  // first: the signatures below name the record classes
   bind_mesh(m);
   bind_face_normals(m);
   bind_vertex_normals(m);

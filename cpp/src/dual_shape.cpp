@@ -8,17 +8,17 @@
 #include "detail/parallel.hpp"
 #include "detail/regular_triangulation.hpp"
 #include "shapequery/error.hpp"
-#include "shapequery/union_volume.hpp"
 
 namespace shapequery {
 
 namespace {
 
 template <std::size_t K>
-void append_sorted(std::vector<std::array<index_t, K>>& rows, std::vector<index_t>& flat) {
+void append_sorted(std::vector<std::array<index_t, K>>& rows,
+                   Matrix<index_t, static_cast<int>(K)>& out) {
   std::sort(rows.begin(), rows.end());
-  flat.reserve(rows.size() * K);
-  for (const auto& r : rows) flat.insert(flat.end(), r.begin(), r.end());
+  out.data.reserve(rows.size() * K);
+  for (const auto& r : rows) out.push_row(r);
 }
 
 template <std::size_t K>
@@ -134,8 +134,10 @@ SimplicialComplex alpha_complex_at_zero(Tr& tr, index_t n) {
 
 }  // namespace
 
-SimplicialComplex dual_shape(const PointsView& centers, const double* radii) {
-  check_balls(centers, radii);
+SimplicialComplex dual_shape(const BallsView& balls) {
+  check_balls(balls);
+  const PointsView& centers = balls.centers;
+  const double* radii = balls.radii.data;
   std::vector<double> weights(static_cast<std::size_t>(centers.n));
   for (index_t i = 0; i < centers.n; ++i) weights[i] = radii[i] * radii[i];
   const int threads = detail::triangulation_threads(centers.n, 0);

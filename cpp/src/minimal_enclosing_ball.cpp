@@ -37,16 +37,11 @@ Ball minimal_enclosing_ball(const PointsView& points) {
   return Ball{b.centre, b.radius, b.support};
 }
 
-Ball minimal_enclosing_ball(const PointsView& centers, const double* radii, index_t n_radii) {
-  check_points(centers, "centers", 1);
-  if (centers.dim != 3) throw InvalidInput("centers must have 3 columns");
-  if (n_radii != centers.n)
-    throw InvalidInput("radii must have one entry per center (" + std::to_string(centers.n) +
-                       "), got " + std::to_string(n_radii));
-  for (index_t i = 0; i < n_radii; ++i)
-    if (!(radii[i] >= 0) || !std::isfinite(radii[i]))
-      throw InvalidInput("radii[" + std::to_string(i) + "] must be finite and >= 0, got " +
-                         std::to_string(radii[i]));
+Ball minimal_enclosing_ball(const BallsView& balls) {
+  check_points(balls.centers, "centers", 1);
+  check_balls(balls);
+  const PointsView& centers = balls.centers;
+  const double* radii = balls.radii.data;
   std::vector<index_t> ids(static_cast<std::size_t>(centers.n));
   for (index_t i = 0; i < centers.n; ++i) ids[i] = i;
   CGAL::Min_sphere_of_spheres_d<IndexedBalls> ms(ids.begin(), ids.end(),

@@ -34,4 +34,25 @@ void check_points(const PointsView& points, const char* name, index_t min_count)
     }
 }
 
+void check_length(const char* name, index_t n, const char* per, index_t got) {
+  if (got != n)
+    throw InvalidInput(std::string(name) + " must have shape (" + std::to_string(n) +
+                       ",): one entry per " + per + ", got " + std::to_string(got));
+}
+
+void check_balls(const BallsView& balls) {
+  const PointsView& centers = balls.centers;
+  check_points(centers, "centers");
+  if (centers.dim != 3)
+    throw InvalidInput("centers must have 3 columns, got " + std::to_string(centers.dim));
+  check_length("radii", centers.n, "center", balls.radii.n);
+  if (centers.n > 0 && balls.radii.data == nullptr) throw InvalidInput("radii: null pointer");
+  for (index_t i = 0; i < centers.n; ++i)
+    if (!std::isfinite(balls.radii[i]) || balls.radii[i] < 0) {
+      std::ostringstream s;
+      s << "radii[" << i << "] must be finite and >= 0, got " << balls.radii[i];
+      throw InvalidInput(s.str());
+    }
+}
+
 }  // namespace shapequery

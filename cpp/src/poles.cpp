@@ -276,23 +276,23 @@ Poles poles_of(Tr& tr, const PointsView& samples) {
     if (number[k] == 0) number[k] = count++;
   Poles out;
   out.n_samples = n;
-  out.centers.resize(static_cast<std::size_t>(3 * count));
+  out.centers = Matrix<double, 3>(count);
   out.radii.resize(static_cast<std::size_t>(count));
   out.from_box.resize(static_cast<std::size_t>(count));
   for (index_t k = 0; k < m; ++k) {
     const index_t j = number[k];
     if (j < 0) continue;
-    for (int c = 0; c < 3; ++c) out.centers[3 * j + c] = center[3 * k + c];
+    for (int c = 0; c < 3; ++c) out.centers(j, c) = center[3 * k + c];
     out.radii[j] = radius[k];
     const auto c = cells[k];
     bool boxed = false;
     for (int i = 0; i < 4; ++i) boxed = boxed || c->vertex(i)->info() >= n;
     out.from_box[j] = boxed;
   }
-  out.sample_poles.resize(static_cast<std::size_t>(2 * n));
+  out.sample_poles = Matrix<index_t, 2>(n);
   for (index_t s = 0; s < n; ++s) {
-    out.sample_poles[2 * input[s]] = number[first[s]];
-    out.sample_poles[2 * input[s] + 1] = number[second[s]];
+    out.sample_poles(input[s], 0) = number[first[s]];
+    out.sample_poles(input[s], 1) = number[second[s]];
   }
   return out;
 }

@@ -27,7 +27,7 @@ std::string number(double x) {
   return s.str();
 }
 
-void check_input(const PointsView& samples, const PolesView& poles,
+void check_input(const PointsView& samples, const PolesView& poles, const LabelsView* labels,
                  const PowerCrustOptions& options) {
   check_points(samples, "samples");
   if (samples.dim != 3) throw InvalidInput("samples must have shape (n, 3)");
@@ -52,11 +52,14 @@ void check_input(const PointsView& samples, const PolesView& poles,
                          std::to_string(k % 2) + "] = " + std::to_string(p) +
                          " is out of range [0, " + std::to_string(poles.n_poles) + ")");
   }
-  if (options.labels)
+  if (labels) {
+    check_length("labels", poles.n_poles, "pole", labels->n);
+    if (poles.n_poles > 0 && !labels->data) throw InvalidInput("labels: null pointer");
     for (index_t i = 0; i < poles.n_poles; ++i)
-      if (options.labels[i] < -1 || options.labels[i] > 1)
+      if ((*labels)[i] < -1 || (*labels)[i] > 1)
         throw InvalidInput("labels[" + std::to_string(i) + "] must be -1, 0 or 1, got " +
-                           std::to_string(int(options.labels[i])));
+                           std::to_string(int((*labels)[i])));
+  }
   if (!(options.deep_intersection >= -1 && options.deep_intersection < 1))
     throw InvalidInput("deep_intersection must be in [-1, 1), got " +
                        number(options.deep_intersection));
@@ -147,7 +150,8 @@ void propagate(const Graph& same, const Graph& opposite, const std::vector<char>
 /// compacted poles (vertex info = compact index).
 template <class Tr>
 PowerCrust crust_of(Tr& tr, const PointsView& samples, const PolesView& poles,
-                    const PowerCrustOptions& options, const std::vector<index_t>& compact,
+                    const LabelsView* labels, const PowerCrustOptions& options,
+                    const std::vector<index_t>& compact,
                     const std::vector<index_t>& original, const std::vector<double>& centers,
                     const std::vector<double>& weights) {
   const index_t m = poles.n_poles, n = samples.n;
@@ -218,11 +222,11 @@ PowerCrust crust_of(Tr& tr, const PointsView& samples, const PolesView& poles,
 
   std::vector<std::int8_t> label;
   std::vector<double> confidence;
-  if (options.labels) {
+  if (labels) {
     label.resize(static_cast<std::size_t>(k));
     confidence.resize(static_cast<std::size_t>(k));
     for (index_t j = 0; j < k; ++j) {
-      label[j] = options.labels[original[j]];
+      label[j] = (*labels)[original[j]];
       confidence[j] = label[j] != 0 ? 1.0 : 0.0;
     }
   } else {
@@ -339,7 +343,7 @@ PowerCrust crust_of(Tr& tr, const PointsView& samples, const PolesView& poles,
       const Cell cell = ring[forward ? q : count - 1 - q];
       index_t& id = cell_vertex[cell->info()];
       if (id < 0) {
-        id = static_cast<index_t>(out.vertices.size() / 3);
+        id = out.vertices.rows;
         const double* p[4];
         double w[4];
         for (int i = 0; i < 4; ++i) {
@@ -349,13 +353,12 @@ PowerCrust crust_of(Tr& tr, const PointsView& samples, const PolesView& poles,
         }
         double x[3];
         detail::power_vertex(p, w, x);
-        out.vertices.insert(out.vertices.end(), x, x + 3);
+        out.vertices.push_row({x[0], x[1], x[2]});
       }
       out.face_indices.push_back(id);
     }
     out.face_offsets.push_back(static_cast<index_t>(out.face_indices.size()));
-    out.face_poles.push_back(original[label[a] == 1 ? a : b]);
-    out.face_poles.push_back(original[label[a] == 1 ? b : a]);
+    out.face_poles.push_row({original[label[a] == 1 ? a : b], original[label[a] == 1 ? b : a]});
   }
 
   // The power shape: simplices of the regular triangulation with inner vertices.
@@ -365,8 +368,7 @@ PowerCrust crust_of(Tr& tr, const PointsView& samples, const PolesView& poles,
   for (index_t r = 0; r < n_edges; ++r) {
     const index_t a = edges[2 * r], b = edges[2 * r + 1];
     if (label[a] == 1 && label[b] == 1) {
-      shape.edges.push_back(original[a]);
-      shape.edges.push_back(original[b]);
+      shape.edges.push_row({original[a], original[b]});
     }
   }
   for (auto c : tr.finite_cell_handles()) {
@@ -378,22 +380,22 @@ PowerCrust crust_of(Tr& tr, const PointsView& samples, const PolesView& poles,
     }
     if (inner < 3) continue;
     if (inner == 4)
-      for (index_t x : v) shape.tetrahedra.push_back(original[x]);
+      shape.tetrahedra.push_row({original[v[0]], original[v[1]], original[v[2]], original[v[3]]});
     for (int i = 0; i < 4; ++i) {
       if (inner == 3 && label[v[i]] == 1) continue;  // the facet opposite i has an outer vertex
       const Cell nb = c->neighbor(i);
       if (!tr.is_infinite(nb) && nb->info() < c->info()) continue;  // listed from nb
-      for (int q = 1; q < 4; ++q) shape.triangles.push_back(original[v[(i + q) & 3]]);
+      shape.triangles.push_row(
+          {original[v[(i + 1) & 3]], original[v[(i + 2) & 3]], original[v[(i + 3) & 3]]});
     }
   }
   return out;
 }
 
-}  // namespace
-
-PowerCrust power_crust(const PointsView& samples, const PolesView& poles,
-                       const PowerCrustOptions& options) {
-  check_input(samples, poles, options);
+/// The power crust, with the labels propagated (null) or given.
+PowerCrust crust(const PointsView& samples, const PolesView& poles, const LabelsView* labels,
+                 const PowerCrustOptions& options) {
+  check_input(samples, poles, labels, options);
   const index_t m = poles.n_poles, n = samples.n;
   if (n < 1) throw DegenerateInput("samples: need at least 1 sample, got 0");
 
@@ -417,8 +419,21 @@ PowerCrust power_crust(const PointsView& samples, const PolesView& poles,
   const int threads = detail::triangulation_threads(k, options.threads);
   return detail::with_triangulation_3<detail::Regular3, detail::Regular3Parallel>(
       pv, weights.data(), threads, [&](auto& tr) {
-        return crust_of(tr, samples, poles, options, compact, original, centers, weights);
+        return crust_of(tr, samples, poles, labels, options, compact, original, centers,
+                        weights);
       });
+}
+
+}  // namespace
+
+PowerCrust power_crust(const PointsView& samples, const PolesView& poles,
+                       const PowerCrustOptions& options) {
+  return crust(samples, poles, nullptr, options);
+}
+
+PowerCrust power_crust(const PointsView& samples, const PolesView& poles,
+                       const LabelsView& labels, const PowerCrustOptions& options) {
+  return crust(samples, poles, &labels, options);
 }
 
 }  // namespace shapequery

@@ -5,12 +5,12 @@
 
 namespace shapequery {
 
-PowerDiagram power_diagram(const PointsView& points, const double* weights,
+PowerDiagram power_diagram(const PointsView& points, const WeightsView& weights,
                            const VoronoiOptions& options) {
   check_points(points, "points");
   detail::check_bounds(options, points.dim);
   return detail::dual_diagram(regular_triangulation(points, weights, {options.threads}), points,
-                              weights, options);
+                              weights.data, options);
 }
 
 }  // namespace shapequery

@@ -5,9 +5,11 @@
 
 namespace shapequery {
 
-Triangulation regular_triangulation(const PointsView& points, const double* weights,
+Triangulation regular_triangulation(const PointsView& points, const WeightsView& weights_in,
                                     const DelaunayOptions& options) {
   check_points(points, "points");
+  check_length("weights", points.n, "point", weights_in.n);
+  const double* weights = weights_in.data;
   detail::check_weights(weights, points.n);
   if (points.dim == 2) {
     detail::Regular2 tr;

@@ -204,9 +204,10 @@ struct Union {
 
 }  // namespace
 
-std::vector<double> union_distance(const PointsView& centers, const double* radii,
-                                   const PointsView& points) {
-  check_balls(centers, radii);
+std::vector<double> union_distance(const BallsView& balls, const PointsView& points) {
+  check_balls(balls);
+  const PointsView& centers = balls.centers;
+  const double* radii = balls.radii.data;
   check_points(points, "points");
   if (points.dim != 3)
     throw InvalidInput("points must have 3 columns, got " + std::to_string(points.dim));
@@ -227,10 +228,11 @@ std::vector<double> union_distance(const PointsView& centers, const double* radi
   return out;
 }
 
-UnionBoundaryDistance union_boundary_distance(const PointsView& centers, const double* radii,
-                                              const PointsView& samples,
+UnionBoundaryDistance union_boundary_distance(const BallsView& balls, const PointsView& samples,
                                               const UnionBoundaryDistanceOptions& options) {
-  check_balls(centers, radii);
+  check_balls(balls);
+  const PointsView& centers = balls.centers;
+  const double* radii = balls.radii.data;
   check_points(samples, "samples", 1);
   if (samples.dim != 3)
     throw InvalidInput("samples must have 3 columns, got " + std::to_string(samples.dim));

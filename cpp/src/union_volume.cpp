@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
-#include <sstream>
 #include <string>
 
 #include "detail/ball_neighbours.hpp"
@@ -249,7 +248,7 @@ BallNeighbours ball_neighbours(const PointsView& centers, const double* radii, i
   bool triangulated = false;
   if (n >= 4) {
     try {
-      t = regular_triangulation(centers, weights.data(), DelaunayOptions{threads});
+      t = regular_triangulation(centers, weights_view(weights.data(), n), DelaunayOptions{threads});
       triangulated = true;
     } catch (const DegenerateInput&) {
     }
@@ -299,22 +298,10 @@ BallNeighbours ball_neighbours(const PointsView& centers, const double* radii, i
 
 }  // namespace detail
 
-void check_balls(const PointsView& centers, const double* radii) {
-  check_points(centers, "centers");
-  if (centers.dim != 3)
-    throw InvalidInput("centers must have 3 columns, got " + std::to_string(centers.dim));
-  if (centers.n > 0 && radii == nullptr) throw InvalidInput("radii: null pointer");
-  for (index_t i = 0; i < centers.n; ++i)
-    if (!std::isfinite(radii[i]) || radii[i] < 0) {
-      std::ostringstream s;
-      s << "radii[" << i << "] must be finite and >= 0, got " << radii[i];
-      throw InvalidInput(s.str());
-    }
-}
-
-UnionVolume union_volume(const PointsView& centers, const double* radii,
-                         const UnionVolumeOptions& options) {
-  check_balls(centers, radii);
+UnionVolume union_volume(const BallsView& balls, const UnionVolumeOptions& options) {
+  check_balls(balls);
+  const PointsView& centers = balls.centers;
+  const double* radii = balls.radii.data;
   if (options.method == UnionVolumeMethod::monte_carlo) {
     if (options.samples < 2)
       throw InvalidInput("samples must be >= 2, got " + std::to_string(options.samples));

@@ -188,8 +188,8 @@ def aabb(points: Any) -> AxisAlignedBox:
     >>> box.lower.tolist(), box.upper.tolist(), box.volume
     ([-1.0, 0.0, 0.0], [1.0, 2.0, 3.0], 12.0)
     """
-    lower, upper = _core.aabb(_points(points, "points"))
-    return AxisAlignedBox(_vec(lower), _vec(upper))
+    box = _core.aabb(_points(points, "points"))
+    return AxisAlignedBox(_vec(box.lower), _vec(box.upper))
 
 
 def bounding_sphere(points: Any, *, method: SphereMethod = "ritter") -> Ball:
@@ -211,10 +211,8 @@ def bounding_sphere(points: Any, *, method: SphereMethod = "ritter") -> Ball:
     >>> round(s.radius, 6)
     1.013794
     """
-    center, radius = _core.bounding_sphere(
-        _points(points, "points"), choice(method, "method", _SPHERE)
-    )
-    return Ball(_vec(center), float(radius), np.zeros(0, dtype=np.int64))
+    ball = _core.bounding_sphere(_points(points, "points"), choice(method, "method", _SPHERE))
+    return Ball(_vec(ball.center), float(ball.radius), np.zeros(0, dtype=np.int64))
 
 
 def minimal_enclosing_ball(points: Any, radii: Any = None) -> Ball:
@@ -252,13 +250,13 @@ def minimal_enclosing_ball(points: Any, radii: Any = None) -> Ball:
     """
     array = _points(points, "points" if radii is None else "centers")
     if radii is None:
-        center, radius, support = _core.minimal_enclosing_ball(array)
+        ball = _core.minimal_enclosing_ball(array)
     else:
         r = float_array(radii, "radii", columns=None)
         if r.ndim != 1:
             raise InvalidInputError(f"radii must have shape (n,), got {tuple(r.shape)}")
-        center, radius, support = _core.minimal_enclosing_ball_of_balls(array, r)
-    return Ball(_vec(center), float(radius), support)
+        ball = _core.minimal_enclosing_ball_of_balls(array, r)
+    return Ball(_vec(ball.center), float(ball.radius), ball.support)
 
 
 def minimal_enclosing_circle(points: Any) -> Circle:
@@ -276,10 +274,8 @@ def minimal_enclosing_circle(points: Any) -> Circle:
     >>> c.center.tolist(), c.radius
     ([2.0, 1.5], 2.5)
     """
-    center, radius, support = _core.minimal_enclosing_circle(
-        points_array(points, "points", dims=(2,))
-    )
-    return Circle(_vec(center), float(radius), support)
+    circle = _core.minimal_enclosing_circle(points_array(points, "points", dims=(2,)))
+    return Circle(_vec(circle.center), float(circle.radius), circle.support)
 
 
 def oriented_bounding_box(points: Any, *, method: BoxMethod = "exact") -> OrientedBox:
@@ -334,11 +330,10 @@ def oriented_bounding_box(points: Any, *, method: BoxMethod = "exact") -> Orient
     >>> round(sq.oriented_bounding_box(tet).volume, 9)
     8.0
     """
-    center, axes, extents, volume = _core.oriented_bounding_box(
-        _points(points, "points"), choice(method, "method", _BOX)
-    )
+    box = _core.oriented_bounding_box(_points(points, "points"), choice(method, "method", _BOX))
+    axes = box.axes
     axes.flags.writeable = False
-    return OrientedBox(_vec(center), axes, _vec(extents), float(volume))
+    return OrientedBox(_vec(box.center), axes, _vec(box.extents), float(box.volume))
 
 
 def bounding_cylinder(points: Any, axis: Any = None) -> Cylinder:
@@ -373,5 +368,5 @@ def bounding_cylinder(points: Any, axis: Any = None) -> Cylinder:
         if not np.all(np.isfinite(a)) or not np.any(a):
             raise InvalidInputError(f"axis must be a finite, non-zero vector, got {a.tolist()}")
         axis = [float(x) for x in a]
-    center, direction, radius, height = _core.bounding_cylinder(array, axis)
-    return Cylinder(_vec(center), _vec(direction), float(radius), float(height))
+    c = _core.bounding_cylinder(array, axis)
+    return Cylinder(_vec(c.center), _vec(c.axis), float(c.radius), float(c.height))

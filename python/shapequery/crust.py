@@ -170,7 +170,7 @@ def label_poles(
     deep, margin = _check_options(deep_intersection, box_margin)
     pl = _poles_of(p, poles, threads)
     d = _core.power_crust(p, *_canonical_poles(pl), None, _threads(threads), deep, margin, False)
-    return PoleLabels(d["labels"], d["confidence"], int(d["n_unlabeled"]))
+    return PoleLabels(d.labels, d.confidence, int(d.n_unlabeled))
 
 
 def power_crust(
@@ -230,17 +230,17 @@ def power_crust(
         labels = np.ascontiguousarray(balls.labels, dtype=np.int8)
         confidence = balls.confidence
     d = _core.power_crust(p, *_canonical_poles(pl), labels, _threads(threads), deep, margin, True)
-    k = d["power_shape"]
-    shape = SimplicialComplex(np.asarray(pl.centers), k["vertices"], k["edges"],
-                              k["triangles"], k["tetrahedra"])
-    crust = Mesh.from_csr(d["vertices"], d["face_offsets"], d["face_indices"])
+    k = d.power_shape
+    shape = SimplicialComplex(np.asarray(pl.centers), k.vertices, k.edges, k.triangles,
+                              k.tetrahedra)
+    crust = Mesh.from_csr(d.vertices, d.face_offsets, d.face_indices)
     return PowerCrust(
         mesh=crust,
         poles=pl,
-        labels=d["labels"],
-        confidence=d["confidence"] if confidence is None else confidence,
+        labels=d.labels,
+        confidence=d.confidence if confidence is None else confidence,
         power_shape=shape,
-        face_poles=d["face_poles"],
-        n_unlabeled=int(d["n_unlabeled"]),
-        n_open_faces=int(d["n_open_faces"]),
+        face_poles=d.face_poles,
+        n_unlabeled=int(d.n_unlabeled),
+        n_open_faces=int(d.n_open_faces),
     )

@@ -164,8 +164,7 @@ def delaunay(points: ArrayLike, *, threads: Optional[int] = None) -> Triangulati
     array([ 0, -1])
     """
     p = points_array(points, "points", dims=(2, 3))
-    d = _core.delaunay(p, _threads(threads))
-    return Triangulation(points=p, **d)
+    return _triangulation(_core.delaunay(p, _threads(threads)), p, None)
 
 
 def regular_triangulation(
@@ -200,8 +199,7 @@ def regular_triangulation(
     """
     p = points_array(points, "points", dims=(2, 3))
     w = _weights(weights, p.shape[0])
-    d = _core.regular_triangulation(p, w, _threads(threads))
-    return Triangulation(points=p, weights=w, **d)
+    return _triangulation(_core.regular_triangulation(p, w, _threads(threads)), p, w)
 
 
 @dataclass(frozen=True)
@@ -338,14 +336,35 @@ def _bounds(bounds: Any, halfspaces: Any, dim: int) -> tuple[Any, Any, Any]:
     return lo, hi, h
 
 
-def _diagram(d: dict, points: np.ndarray, weights: Optional[np.ndarray]) -> PowerDiagram:  # noqa: UP007
-    t = d.pop("triangulation")
-    cells = d.pop("cells")
-    d["cell_unbounded"] = d["cell_unbounded"].view(np.bool_)
+def _triangulation(
+    t: _core.Triangulation, points: np.ndarray, weights: np.ndarray | None
+) -> Triangulation:
+    return Triangulation(points=points, simplices=t.simplices, neighbors=t.neighbors,
+                         hull_facets=t.hull_facets, vertex_map=t.vertex_map,
+                         n_vertices=int(t.n_vertices), weights=weights)
+
+
+def _cells(c: _core.ClippedCells) -> ClippedCells:
+    return ClippedCells(volumes=c.volumes, centroids=c.centroids, vertices=c.vertices,
+                        vertex_offsets=c.vertex_offsets, face_offsets=c.face_offsets,
+                        face_vertices=c.face_vertices, face_neighbors=c.face_neighbors,
+                        cell_face_offsets=c.cell_face_offsets)
+
+
+def _diagram(
+    d: _core.PowerDiagram, points: np.ndarray, weights: Optional[np.ndarray]  # noqa: UP007
+) -> PowerDiagram:
+    cells = d.cells
     return PowerDiagram(
-        triangulation=Triangulation(points=points, weights=weights, **t),
-        cells=None if cells is None else ClippedCells(**cells),
-        **d,
+        triangulation=_triangulation(d.triangulation, points, weights),
+        vertices=d.vertices,
+        cell_offsets=d.cell_offsets,
+        cell_vertices=d.cell_vertices,
+        cell_unbounded=d.cell_unbounded.view(np.bool_),
+        ridge_points=d.ridge_points,
+        ridge_offsets=d.ridge_offsets,
+        ridge_vertices=d.ridge_vertices,
+        cells=None if cells is None else _cells(cells),
     )
 
 

@@ -109,16 +109,17 @@ def convex_hull(
     chosen = choice(method, "method", _METHOD)
     array = _points(points, "points")
     r = _core.convex_hull(array, chosen, bool(merge_coplanar))
+    triangles = r.triangles
     if merge_coplanar:
-        mesh = Mesh.from_csr(r["vertices"], r["offsets"], r["indices"])
+        mesh = Mesh.from_csr(r.vertices, r.offsets, r.indices)
     else:
-        mesh = Mesh(r["vertices"], r["triangles"])
+        mesh = Mesh(r.vertices, triangles)
     return ConvexHull(
         mesh=mesh,
-        vertex_indices=r["vertex_indices"],
-        triangles=r["triangles"],
-        volume=float(r["volume"]),
-        area=float(r["area"]),
+        vertex_indices=r.vertex_indices,
+        triangles=triangles,
+        volume=float(r.volume),
+        area=float(r.area),
     )
 
 

@@ -100,8 +100,8 @@ class MassProperties:
     non_manifold_edges: Optional[int] = None  # noqa: UP007
 
     @classmethod
-    def _from_core(cls, d: dict[str, Any], density: float) -> MassProperties:
-        inertia = np.asarray(d["inertia"])
+    def _from_core(cls, d: _core.MassProperties, density: float) -> MassProperties:
+        inertia = np.asarray(d.inertia)
         if np.all(np.isfinite(inertia)):
             moments, vectors = np.linalg.eigh(inertia)
             axes = np.ascontiguousarray(vectors.T)
@@ -110,17 +110,17 @@ class MassProperties:
         else:
             moments, axes = np.full(3, np.nan), np.full((3, 3), np.nan)
         return cls(
-            volume=float(d["volume"]),
-            mass=float(d["mass"]),
+            volume=float(d.volume),
+            mass=float(d.mass),
             density=float(density),
-            area=float(d["area"]),
-            center_of_mass=_readonly(d["center_of_mass"]),
+            area=float(d.area),
+            center_of_mass=_readonly(d.center_of_mass),
             inertia=_readonly(inertia),
             principal_moments=_readonly(moments),
             principal_axes=_readonly(axes),
-            surface_centroid=_readonly(d["surface_centroid"]),
-            inverted=bool(d["inverted"]),
-            is_solid=bool(d["is_solid"]),
+            surface_centroid=_readonly(d.surface_centroid),
+            inverted=bool(d.inverted),
+            is_solid=bool(d.is_solid),
         )
 
     def inertia_about(self, point: Any) -> np.ndarray:
@@ -212,13 +212,14 @@ def mass_properties(
 
         raise InvalidInputError(f"per_component must be a bool, got {per_component!r}")
     d = _core.mass_properties(*m._core_args, float(density), c, bool(per_component))
-    total = MassProperties._from_core(d, density)
+    total = MassProperties._from_core(d.total, density)
     components = (
-        tuple(MassProperties._from_core(c, density) for c in d["components"])
+        tuple(MassProperties._from_core(c, density) for c in d.components)
         if per_component
         else None
     )
-    count = {k: (None if d[k] < 0 else int(d[k])) for k in ("boundary_edges", "non_manifold_edges")}
+    edges = {"boundary_edges": d.boundary_edges, "non_manifold_edges": d.non_manifold_edges}
+    count = {k: (None if n < 0 else int(n)) for k, n in edges.items()}
     return MassProperties(**{**total.__dict__, "components": components, **count})
 
 
@@ -304,11 +305,11 @@ def centroid(
             raise InvalidInputError(f"{name} must be in [{low}, 2**63), got {value}")
     d = _core.centroid(*m._core_args, code, int(samples), int(seed), c)
     return Centroid(
-        point=_readonly(d["point"]),
+        point=_readonly(d.point),
         method=str(method),
-        standard_error=_readonly(d["standard_error"]),
-        samples=int(d["samples"]),
-        inside=int(d["inside"]),
+        standard_error=_readonly(d.standard_error),
+        samples=int(d.samples),
+        inside=int(d.inside),
     )
 
 

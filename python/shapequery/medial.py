@@ -155,8 +155,8 @@ def poles(points: ArrayLike, *, threads: Optional[int] = None,  # noqa: UP007
     if not math.isfinite(scale) or scale < 1:
         raise InvalidInputError(f"box_scale must be a finite number >= 1, got {box_scale!r}")
     d = _core.poles(p, _threads(threads), scale)
-    return Poles(centers=d["centers"], radii=d["radii"], sample_poles=d["sample_poles"],
-                 from_box=d["from_box"].view(np.bool_), points=p)
+    return Poles(centers=d.centers, radii=d.radii, sample_poles=d.sample_poles,
+                 from_box=d.from_box.view(np.bool_), points=p)
 
 
 _poles = poles

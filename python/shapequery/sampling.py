@@ -71,8 +71,8 @@ def sample_surface(mesh: MeshLike, count: int, *, seed: int = 0) -> SurfaceSampl
         raise InvalidInputError(f"count must be >= 0, got {count}")
     if not 0 <= seed < 2**64:
         raise InvalidInputError(f"seed must be in [0, 2**64), got {seed}")
-    points, face_index = _core.sample_surface(*m._core_args, count, seed)
-    return SurfaceSamples(points, face_index)
+    s = _core.sample_surface(*m._core_args, count, seed)
+    return SurfaceSamples(s.points, s.face_index)
 
 
 def _integer(value: object, name: str) -> int:

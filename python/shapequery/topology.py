@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from typing import Any, Optional
 
 import numpy as np
@@ -102,4 +102,5 @@ def topology(mesh: Any) -> Topology:
     >>> t.euler_characteristic, t.genus, t.is_closed
     (0, 1, True)
     """
-    return Topology(**_core.topology(*as_mesh(mesh)._core_args))
+    t = _core.topology(*as_mesh(mesh)._core_args)
+    return Topology(**{f.name: getattr(t, f.name) for f in fields(Topology)})

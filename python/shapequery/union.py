@@ -33,7 +33,10 @@ __all__ = [
 ]
 
 VolumeMethod = Literal["exact", "monte_carlo"]
-_METHOD = {"exact": 0, "monte_carlo": 1}
+_METHOD = {
+    "exact": _core.UnionVolumeMethod.exact,
+    "monte_carlo": _core.UnionVolumeMethod.monte_carlo,
+}
 
 
 def _balls(centers: ArrayLike, radii: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
@@ -134,13 +137,11 @@ def union_volume(
     m = choice(method, "method", _METHOD)
     c, r = _balls(centers, radii)
     n_samples = _count(samples, "samples", 2)
-    volume, error, per_ball = _core.union_volume(
-        c, r, m, n_samples, _seed(seed), _threads(threads)
-    )
+    u = _core.union_volume(c, r, m, n_samples, _seed(seed), _threads(threads))
     return UnionVolume(
-        volume=float(volume),
-        standard_error=float(error),
-        ball_volumes=per_ball if method == "exact" else None,
+        volume=float(u.volume),
+        standard_error=float(u.standard_error),
+        ball_volumes=u.ball_volumes if method == "exact" else None,
         method=str(method),
     )
 
@@ -244,10 +245,8 @@ def union_boundary_distance(
     """
     c, r = _balls(centers, radii)
     s = points_array(samples, "samples")
-    mx, mean, points, ball, distances = _core.union_boundary_distance(
-        c, r, s, _count(per_ball, "per_ball", 1), _seed(seed)
-    )
-    return UnionBoundaryDistance(float(mx), float(mean), points, ball, distances)
+    u = _core.union_boundary_distance(c, r, s, _count(per_ball, "per_ball", 1), _seed(seed))
+    return UnionBoundaryDistance(float(u.max), float(u.mean), u.points, u.ball, u.distances)
 
 
 def dual_shape(centers: ArrayLike, radii: ArrayLike) -> SimplicialComplex:
@@ -287,5 +286,5 @@ def dual_shape(centers: ArrayLike, radii: ArrayLike) -> SimplicialComplex:
     (4, 6, 4, 1, 1)
     """
     c, r = _balls(centers, radii)
-    vertices, edges, triangles, tetrahedra = _core.dual_shape(c, r)
-    return SimplicialComplex(c, vertices, edges, triangles, tetrahedra)
+    k = _core.dual_shape(c, r)
+    return SimplicialComplex(c, k.vertices, k.edges, k.triangles, k.tetrahedra)

@@ -12,7 +12,7 @@ TEST_CASE("dual_shape: four overlapping balls give a solid tetrahedron", "[dual_
   const double s = 1.5 / std::sqrt(8.0);
   const std::vector<double> c{s, s, s, s, -s, -s, -s, s, -s, -s, -s, s};
   const std::vector<double> r{1, 1, 1, 1};
-  const SimplicialComplex k = dual_shape(points_view(c.data(), 4), r.data());
+  const SimplicialComplex k = dual_shape(balls_view(c.data(), r.data(), 4));
   CHECK(k.n_vertices() == 4);
   CHECK(k.n_edges() == 6);
   CHECK(k.n_triangles() == 4);
@@ -29,11 +29,11 @@ TEST_CASE("dual_shape: a ring of balls has Euler characteristic 0", "[dual_shape
     const double t = 2 * 3.14159265358979323846 * i / n;
     c.insert(c.end(), {3 * std::cos(t), 3 * std::sin(t), u(g)});
   }
-  CHECK(dual_shape(points_view(c.data(), n), r.data()).euler_characteristic() == 0);
+  CHECK(dual_shape(balls_view(c.data(), r.data(), n)).euler_characteristic() == 0);
 }
 
 TEST_CASE("dual_shape: coplanar centres are degenerate", "[dual_shape]") {
   const std::vector<double> c{0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0};
   const std::vector<double> r{1, 1, 1, 1};
-  CHECK_THROWS_AS(dual_shape(points_view(c.data(), 4), r.data()), DegenerateInput);
+  CHECK_THROWS_AS(dual_shape(balls_view(c.data(), r.data(), 4)), DegenerateInput);
 }

@@ -35,10 +35,14 @@ TEST_CASE("minimal_enclosing_ball streams large clouds: every point inside") {
 TEST_CASE("minimal_enclosing_ball of balls") {
   const std::vector<double> c{0, 0, 0, 4, 0, 0};
   const std::vector<double> r{1, 2};
-  const Ball b = minimal_enclosing_ball(points_view(c.data(), 2), r.data(), 2);
+  const Ball b = minimal_enclosing_ball(balls_view(c.data(), r.data(), 2));
   CHECK(b.radius == Approx(3.5));
   CHECK(b.center[0] == Approx(2.5));
   const std::vector<double> bad{1, -1};
-  CHECK_THROWS_WITH(minimal_enclosing_ball(points_view(c.data(), 2), bad.data(), 2),
+  CHECK_THROWS_WITH(minimal_enclosing_ball(balls_view(c.data(), bad.data(), 2)),
                     Catch::Contains("radii[1]"));
+  // A C++ caller's radii of another length are named, not read past their end.
+  const BallsView short_radii{points_view(c.data(), 2), {r.data(), 1}};
+  CHECK_THROWS_WITH(minimal_enclosing_ball(short_radii),
+                    Catch::Contains("radii must have shape (2,): one entry per center, got 1"));
 }

@@ -38,35 +38,35 @@ TEST_CASE("poles: empty polar balls, radii are distances, poles on opposite side
   const auto s = torus(n, 3, &normal);
   const Poles p = poles(points_view(s.data(), n), {1});
   REQUIRE(p.n_samples == n);
-  REQUIRE(p.sample_poles.size() == static_cast<std::size_t>(2 * n));
-  REQUIRE(p.centers.size() == static_cast<std::size_t>(3 * p.n_poles()));
+  REQUIRE(p.sample_poles.rows == n);
+  REQUIRE(p.centers.rows == p.n_poles());
   for (index_t i = 0; i < n; ++i) {
     const double* x = s.data() + 3 * i;
-    const index_t a = p.sample_poles[2 * i], b = p.sample_poles[2 * i + 1];
+    const index_t a = p.sample_poles(i, 0), b = p.sample_poles(i, 1);
     REQUIRE(a >= 0);
     REQUIRE(b >= 0);
     CHECK(a != b);
-    CHECK(dist(p.centers.data() + 3 * a, x) == Approx(p.radii[a]).epsilon(1e-9));
-    CHECK(dist(p.centers.data() + 3 * b, x) == Approx(p.radii[b]).epsilon(1e-9));
+    CHECK(dist(p.centers.row(a), x) == Approx(p.radii[a]).epsilon(1e-9));
+    CHECK(dist(p.centers.row(b), x) == Approx(p.radii[b]).epsilon(1e-9));
     CHECK(p.radii[a] >= p.radii[b]);
     double dot = 0;
-    for (int c = 0; c < 3; ++c) dot += (p.centers[3 * a + c] - x[c]) * (p.centers[3 * b + c] - x[c]);
+    for (int c = 0; c < 3; ++c) dot += (p.centers(a, c) - x[c]) * (p.centers(b, c) - x[c]);
     CHECK(dot < 0);
   }
   // no sample strictly inside any polar ball (brute force)
   index_t inside = 0;
   for (index_t j = 0; j < p.n_poles(); ++j)
     for (index_t i = 0; i < n; ++i)
-      inside += dist(p.centers.data() + 3 * j, s.data() + 3 * i) < p.radii[j] * (1 - 1e-9);
+      inside += dist(p.centers.row(j), s.data() + 3 * i) < p.radii[j] * (1 - 1e-9);
   CHECK(inside == 0);
   // the inner pole of each sample lies near the core circle, its radius near 0.35
   for (index_t i = 0; i < n; ++i) {
-    const index_t b = p.sample_poles[2 * i + 1], a = p.sample_poles[2 * i];
+    const index_t b = p.sample_poles(i, 1), a = p.sample_poles(i, 0);
     const double* x = s.data() + 3 * i;
     double side = 0;
-    for (int k = 0; k < 3; ++k) side += (p.centers[3 * a + k] - x[k]) * normal[3 * i + k];
+    for (int k = 0; k < 3; ++k) side += (p.centers(a, k) - x[k]) * normal[3 * i + k];
     const index_t inner = side < 0 ? a : b;
-    const double* c = p.centers.data() + 3 * inner;
+    const double* c = p.centers.row(inner);
     CHECK(std::hypot(std::hypot(c[0], c[1]) - 1, c[2]) < 0.05);
     CHECK(p.from_box[inner] == 0);
   }

@@ -67,22 +67,22 @@ TEST_CASE("power_crust: tangent-plane polytope of a sphere sample") {
   CHECK(n_faces == 200);
   std::map<std::pair<index_t, index_t>, int> edges;  // directed edge -> uses
   for (index_t f = 0; f < n_faces; ++f) {
-    CHECK(pc.face_poles[2 * f] == 0);
-    const index_t outer = pc.face_poles[2 * f + 1];
+    CHECK(pc.face_poles(f, 0) == 0);
+    const index_t outer = pc.face_poles(f, 1);
     const double* s = p.samples.data() + 3 * (outer - 1);
     const index_t b = pc.face_offsets[f], e = pc.face_offsets[f + 1];
     // Vertices on the tangent plane s . x = 1, outside the unit ball.
     for (index_t k = b; k < e; ++k) {
-      const double* v = pc.vertices.data() + 3 * pc.face_indices[k];
+      const double* v = pc.vertices.row(pc.face_indices[k]);
       CHECK(s[0] * v[0] + s[1] * v[1] + s[2] * v[2] == Approx(1.0).epsilon(1e-9));
       ++edges[{pc.face_indices[k], pc.face_indices[k + 1 < e ? k + 1 : b]}];
     }
     // Counter-clockwise seen from outside: the polygon's normal is along s.
-    const double* a = pc.vertices.data() + 3 * pc.face_indices[b];
+    const double* a = pc.vertices.row(pc.face_indices[b]);
     double nrm[3] = {0, 0, 0};
     for (index_t k = b + 1; k + 1 < e; ++k) {
-      const double* u = pc.vertices.data() + 3 * pc.face_indices[k];
-      const double* w = pc.vertices.data() + 3 * pc.face_indices[k + 1];
+      const double* u = pc.vertices.row(pc.face_indices[k]);
+      const double* w = pc.vertices.row(pc.face_indices[k + 1]);
       const double d1[3] = {u[0] - a[0], u[1] - a[1], u[2] - a[2]};
       const double d2[3] = {w[0] - a[0], w[1] - a[1], w[2] - a[2]};
       nrm[0] += d1[1] * d2[2] - d1[2] * d2[1];
@@ -97,7 +97,7 @@ TEST_CASE("power_crust: tangent-plane polytope of a sphere sample") {
     CHECK(edges.count({edge.second, edge.first}) == 1);
   }
   // Euler characteristic of the polytope's surface: V - E + F = 2.
-  const auto n_vertices = static_cast<index_t>(pc.vertices.size() / 3);
+  const index_t n_vertices = pc.vertices.rows;
   CHECK(n_vertices - static_cast<index_t>(edges.size() / 2) + n_faces == 2);
   // The power shape: the one inner pole.
   CHECK(pc.power_shape.vertices == std::vector<index_t>{0});
@@ -109,15 +109,15 @@ TEST_CASE("power_crust: fixed labels, labels only") {
   std::vector<std::int8_t> labels(101, -1);
   labels[0] = 1;
   labels[5] = 0;
+  const LabelsView fixed{labels.data(), 101};
   PowerCrustOptions o;
-  o.labels = labels.data();
-  const PowerCrust pc = power_crust(p.points(), p.view(), o);
+  const PowerCrust pc = power_crust(p.points(), p.view(), fixed, o);
   CHECK(pc.labels == labels);
   CHECK(pc.n_unlabeled == 1);
   CHECK(pc.confidence[5] == 0.0);
   CHECK(pc.face_offsets.size() == 100);  // 99 faces: none for the unlabeled pole
   o.crust = false;
-  const PowerCrust only = power_crust(p.points(), p.view(), o);
+  const PowerCrust only = power_crust(p.points(), p.view(), fixed, o);
   CHECK(only.face_offsets.size() == 1);
   CHECK(only.power_shape.vertices.empty());
 }
@@ -132,10 +132,11 @@ TEST_CASE("power_crust: bad input") {
   CHECK_THROWS_WITH(power_crust(p.points(), p.view()), Catch::Contains("poles.radii[2]"));
   p.radii[2] = 9;
   std::vector<std::int8_t> labels(51, 2);
+  CHECK_THROWS_WITH(power_crust(p.points(), p.view(), LabelsView{labels.data(), 51}),
+                    Catch::Contains("labels[0]"));
+  CHECK_THROWS_WITH(power_crust(p.points(), p.view(), LabelsView{labels.data(), 50}),
+                    Catch::Contains("labels must have shape (51,): one entry per pole, got 50"));
   PowerCrustOptions o;
-  o.labels = labels.data();
-  CHECK_THROWS_WITH(power_crust(p.points(), p.view(), o), Catch::Contains("labels[0]"));
-  o.labels = nullptr;
   o.deep_intersection = 1.0;
   CHECK_THROWS_AS(power_crust(p.points(), p.view(), o), InvalidInput);
   p.samples[0] = std::nan("");
@@ -160,7 +161,7 @@ TEST_CASE("power_crust: on shapequery::poles of a noisy sphere sample") {
   CHECK(pc.n_open_faces == 0);
   // Labels: inner exactly for the poles inside the unit sphere.
   for (index_t i = 0; i < p.n_poles(); ++i) {
-    const double* c = p.centers.data() + 3 * i;
+    const double* c = p.centers.row(i);
     const double r = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
     CHECK(pc.labels[i] == (r < 1 ? 1 : -1));
   }

@@ -11,7 +11,7 @@ TEST_CASE("union_distance: two unit balls, outside and on the crease axis", "[un
   const std::vector<double> c{0, 0, 0, 1, 0, 0};
   const std::vector<double> r{1, 1};
   const std::vector<double> x{3, 0, 0, 0.5, 0, 0, -0.5, 0, 0};
-  const auto d = union_distance(points_view(c.data(), 2), r.data(), points_view(x.data(), 3));
+  const auto d = union_distance(balls_view(c.data(), r.data(), 2), points_view(x.data(), 3));
   REQUIRE(d.size() == 3);
   CHECK(d[0] == Approx(1.0).margin(1e-14));
   CHECK(d[1] == Approx(-std::sqrt(0.75)).margin(1e-14));
@@ -24,12 +24,12 @@ TEST_CASE("union_boundary_distance: one ball about its centre", "[union_distance
   UnionBoundaryDistanceOptions o;
   o.per_ball = 20;
   const auto u =
-      union_boundary_distance(points_view(c.data(), 1), r.data(), points_view(c.data(), 1), o);
+      union_boundary_distance(balls_view(c.data(), r.data(), 1), points_view(c.data(), 1), o);
   CHECK(u.points.rows == 20);
   CHECK(u.max == Approx(2.0));
   CHECK(u.mean == Approx(2.0));
   o.per_ball = 0;
   CHECK_THROWS_AS(
-      union_boundary_distance(points_view(c.data(), 1), r.data(), points_view(c.data(), 1), o),
+      union_boundary_distance(balls_view(c.data(), r.data(), 1), points_view(c.data(), 1), o),
       InvalidInput);
 }

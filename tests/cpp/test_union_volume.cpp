@@ -16,7 +16,7 @@ double ball(double r) { return 4.0 / 3.0 * pi * r * r * r; }
 TEST_CASE("union_volume: two unit balls at distance 1", "[union_volume]") {
   const std::vector<double> c{0, 0, 0, 1, 0, 0};
   const std::vector<double> r{1, 1};
-  const UnionVolume u = union_volume(points_view(c.data(), 2), r.data());
+  const UnionVolume u = union_volume(balls_view(c.data(), r.data(), 2));
   CHECK(u.volume == Approx(27 * pi / 12).epsilon(1e-13));
   CHECK(u.standard_error == 0);
 }
@@ -28,12 +28,12 @@ TEST_CASE("union_volume: exact agrees with Monte Carlo on random balls", "[union
   std::vector<double> c(3 * n), r(n);
   for (auto& x : c) x = u(g);
   for (auto& x : r) x = 0.05 + 0.2 * u(g);
-  const auto view = points_view(c.data(), n);
-  const UnionVolume exact = union_volume(view, r.data());
+  const auto view = balls_view(c.data(), r.data(), n);
+  const UnionVolume exact = union_volume(view);
   UnionVolumeOptions mc;
   mc.method = UnionVolumeMethod::monte_carlo;
   mc.samples = 200000;
-  const UnionVolume est = union_volume(view, r.data(), mc);
+  const UnionVolume est = union_volume(view, mc);
   CHECK(std::abs(exact.volume - est.volume) < 4.5 * est.standard_error);
   double sum = 0;
   for (index_t i = 0; i < n; ++i) {
@@ -46,13 +46,13 @@ TEST_CASE("union_volume: exact agrees with Monte Carlo on random balls", "[union
 TEST_CASE("union_volume: disjoint balls sum, bad radii throw", "[union_volume]") {
   const std::vector<double> c{0, 0, 0, 10, 0, 0, 0, 10, 0, 0, 0, 10};
   std::vector<double> r{1, 2, 0.5, 1.5};
-  const auto view = points_view(c.data(), 4);
-  CHECK(union_volume(view, r.data()).volume ==
+  const auto view = balls_view(c.data(), r.data(), 4);
+  CHECK(union_volume(view).volume ==
         Approx(ball(1) + ball(2) + ball(0.5) + ball(1.5)).epsilon(1e-13));
   r[2] = -1;
-  CHECK_THROWS_AS(union_volume(view, r.data()), InvalidInput);
+  CHECK_THROWS_AS(union_volume(view), InvalidInput);
   r[2] = NAN;
-  CHECK_THROWS_AS(union_volume(view, r.data()), InvalidInput);
+  CHECK_THROWS_AS(union_volume(view), InvalidInput);
 }
 
 TEST_CASE("union_volume: cube-corner balls, planes through one point", "[union_volume]") {
@@ -63,7 +63,7 @@ TEST_CASE("union_volume: cube-corner balls, planes through one point", "[union_v
   for (int i = 0; i < 8; ++i)
     c.insert(c.end(), {(i >> 2) ? 0.3 : -0.3, ((i >> 1) & 1) ? 0.3 : -0.3, (i & 1) ? 0.3 : -0.3});
   const std::vector<double> r(8, 1.0);
-  const UnionVolume u = union_volume(points_view(c.data(), 8), r.data());
+  const UnionVolume u = union_volume(balls_view(c.data(), r.data(), 8));
   for (int i = 1; i < 8; ++i) CHECK(u.ball_volumes[i] == Approx(u.ball_volumes[0]).epsilon(1e-12));
   CHECK(u.volume == Approx(11.983777591898535).epsilon(1e-10));
 }

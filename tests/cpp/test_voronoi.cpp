@@ -56,18 +56,21 @@ TEST_CASE("power_diagram: equal weights give voronoi; hidden points have empty c
   VoronoiOptions o;
   o.clip = true;
   o.hi = {1, 1, 1};
-  const PowerDiagram a = voronoi(view, o), b = power_diagram(view, w.data(), o);
+  const PowerDiagram a = voronoi(view, o), b = power_diagram(view, weights_view(w.data(), 200), o);
   CHECK(a.triangulation.simplices == b.triangulation.simplices);
   CHECK(a.ridge_points == b.ridge_points);
   for (std::size_t i = 0; i < a.cells.volumes.size(); ++i)
     CHECK(a.cells.volumes[i] == Approx(b.cells.volumes[i]).margin(1e-15));
   std::vector<double> q = {0, 0, 0, 4, 0, 0, 0, 4, 0, 0, 0, 4, 0.5, 0.5, 0.5};
   const std::vector<double> wq = {9, 9, 9, 9, 0.01};
-  const Triangulation rt = regular_triangulation(points_view(q.data(), 5, 3), wq.data());
+  const Triangulation rt = regular_triangulation(points_view(q.data(), 5, 3), weights_view(wq.data(), 5));
   CHECK(rt.vertex_map[4] == -1);
   const std::vector<double> nan_weights = {0, 0, NAN, 0, 0};
-  CHECK_THROWS_WITH(regular_triangulation(points_view(q.data(), 5, 3), nan_weights.data()),
+  CHECK_THROWS_WITH(regular_triangulation(points_view(q.data(), 5, 3),
+                                          weights_view(nan_weights.data(), 5)),
                     Catch::Contains("weights[2]"));
+  CHECK_THROWS_WITH(regular_triangulation(points_view(q.data(), 5, 3), weights_view(wq.data(), 4)),
+                    Catch::Contains("weights must have shape (5,): one entry per point, got 4"));
   o.lo = {0, 0, 2};
   CHECK_THROWS_AS(voronoi(view, o), InvalidInput);
 }

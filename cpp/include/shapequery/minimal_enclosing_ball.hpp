@@ -24,10 +24,9 @@ struct Ball {
 /// @throws InvalidInput for no points, 2 columns or non-finite coordinates
 SHAPEQUERY_EXPORT Ball minimal_enclosing_ball(const PointsView& points);
 
-/// Smallest ball enclosing the balls (centers[i], radii[i]); radii finite and >= 0.
+/// Smallest ball enclosing the balls (n >= 1); radii finite and >= 0.
 /// CGAL's Min_sphere_of_spheres_d (farthest-first heuristic, double arithmetic).
-/// @throws InvalidInput for no balls, a length mismatch, or a negative or non-finite radius
-SHAPEQUERY_EXPORT Ball minimal_enclosing_ball(const PointsView& centers, const double* radii,
-                                              index_t n_radii);
+/// @throws InvalidInput for no balls or bad balls (see check_balls)
+SHAPEQUERY_EXPORT Ball minimal_enclosing_ball(const BallsView& balls);
 
 }  // namespace shapequery

@@ -16,12 +16,12 @@ namespace shapequery {
 /// each is stored once (one per Delaunay cell), and samples index into them.
 struct Poles {
   index_t n_samples = 0;
-  /// m x 3 pole centres (Voronoi vertices = Delaunay circumcentres).
-  std::vector<double> centers;
+  /// m pole centres (Voronoi vertices = Delaunay circumcentres).
+  Matrix<double, 3> centers;
   /// m polar radii: distance from the centre to the samples of its cell.
   std::vector<double> radii;
-  /// n x 2: the first and second pole of each sample, indices into `centers`.
-  std::vector<index_t> sample_poles;
+  /// The first and second pole of each of the n samples, indices into `centers`.
+  Matrix<index_t, 2> sample_poles;
   /// m flags: 1 when the pole's Delaunay cell has a vertex of the enclosing
   /// box, i.e. it stands in for a pole at infinity of a convex-hull sample.
   std::vector<std::uint8_t> from_box;
@@ -40,7 +40,7 @@ struct PolesView {
 };
 
 inline PolesView view(const Poles& p) {
-  return PolesView{p.centers.data(), p.radii.data(), p.sample_poles.data(),
+  return PolesView{p.centers.data.data(), p.radii.data(), p.sample_poles.data.data(),
                    p.from_box.data(), p.n_samples, p.n_poles()};
 }
 

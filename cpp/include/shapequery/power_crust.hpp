@@ -19,10 +19,6 @@ struct PowerCrustOptions {
   /// Worker threads for the regular triangulation of the poles, as
   /// DelaunayOptions::threads (0 = one per core, 1 = sequential).
   int threads = 0;
-  /// Optional fixed labels, one per pole (+1 inner, -1 outer, 0 unlabeled),
-  /// e.g. from a closed mesh or oriented normals: no propagation, the
-  /// confidence is |label|. Null: the power crust's propagation.
-  const std::int8_t* labels = nullptr;
   /// Neighbouring poles get the same label only when their balls meet at an
   /// angle whose cosine, (r1^2 + r2^2 - d^2) / (2 r1 r2), exceeds this
   /// (0: the balls meet at more than a right angle; precondition in [-1, 1)).
@@ -45,14 +41,14 @@ struct PowerCrust {
   /// unlabeled poles.
   std::vector<double> confidence;
   index_t n_unlabeled = 0;
-  /// The crust: k x 3 power vertices (weighted circumcentres of the regular
+  /// The crust: its power vertices (weighted circumcentres of the regular
   /// triangulation of the poles, each once) and its polygons in CSR form
   /// (face_offsets: f + 1), counter-clockwise seen from the outer side.
-  std::vector<double> vertices;
+  Matrix<double, 3> vertices;
   std::vector<index_t> face_offsets{0};
   std::vector<index_t> face_indices;
-  /// f x 2: the inner and the outer pole each face separates.
-  std::vector<index_t> face_poles;
+  /// Per face: the inner and the outer pole it separates.
+  Matrix<index_t, 2> face_poles;
   /// Inner-outer faces left out because they are unbounded (the crust has a
   /// hole there); 0 for a well-sampled closed surface.
   index_t n_open_faces = 0;
@@ -77,6 +73,17 @@ struct PowerCrust {
 ///         values, negative radii) or options
 /// @throws DegenerateInput when the poles do not span space
 SHAPEQUERY_EXPORT PowerCrust power_crust(const PointsView& samples, const PolesView& poles,
+                                         const PowerCrustOptions& options = {});
+
+/// Fixed labels, one per pole (+1 inner, -1 outer, 0 unlabeled).
+using LabelsView = VectorView<std::int8_t>;
+
+/// The power crust with the poles' labels given (e.g. from a closed mesh or
+/// oriented normals) instead of propagated: the confidence is |label|;
+/// deep_intersection and box_margin are not used.
+/// @throws InvalidInput as above, or for labels of another length or outside {-1, 0, 1}
+SHAPEQUERY_EXPORT PowerCrust power_crust(const PointsView& samples, const PolesView& poles,
+                                         const LabelsView& labels,
                                          const PowerCrustOptions& options = {});
 
 }  // namespace shapequery

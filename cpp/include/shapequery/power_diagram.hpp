@@ -11,7 +11,8 @@ namespace shapequery {
 /// regular_triangulation): the dual of the regular triangulation. Its vertices
 /// are the weighted circumcentres (equal power distance to the simplex's
 /// points); hidden points have empty cells. Equal weights give voronoi(points).
-SHAPEQUERY_EXPORT PowerDiagram power_diagram(const PointsView& points, const double* weights,
+/// @throws InvalidInput as regular_triangulation, or for bad bounds
+SHAPEQUERY_EXPORT PowerDiagram power_diagram(const PointsView& points, const WeightsView& weights,
                                              const VoronoiOptions& options = {});
 
 }  // namespace shapequery

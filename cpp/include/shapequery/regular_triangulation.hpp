@@ -12,11 +12,11 @@ namespace shapequery {
 /// (p, sqrt(w)), and the power distance of x is |x - p|^2 - w (negative weights
 /// allowed). Points whose power cell is empty are hidden: vertex_map is -1 for
 /// them. Equal weights give the Delaunay triangulation.
-/// @param weights  n finite values
-/// @throws InvalidInput for non-finite coordinates or weights
+/// @param weights  one finite value per point
+/// @throws InvalidInput for non-finite coordinates or weights, or a length mismatch
 /// @throws DegenerateInput when the non-hidden points do not span the space
 SHAPEQUERY_EXPORT Triangulation regular_triangulation(const PointsView& points,
-                                                      const double* weights,
+                                                      const WeightsView& weights,
                                                       const DelaunayOptions& options = {});
 
 }  // namespace shapequery

@@ -11,15 +11,15 @@ namespace shapequery {
 /// Simplices of every dimension, as indices into the caller's vertex array.
 /// A face of a listed simplex is listed too (the set is closed under faces).
 struct SimplicialComplex {
-  std::vector<index_t> vertices;    ///< 0-simplices
-  std::vector<index_t> edges;       ///< 2 per edge
-  std::vector<index_t> triangles;   ///< 3 per triangle
-  std::vector<index_t> tetrahedra;  ///< 4 per tetrahedron
+  std::vector<index_t> vertices;      ///< 0-simplices
+  Matrix<index_t, 2> edges;           ///< one row per edge
+  Matrix<index_t, 3> triangles;       ///< one row per triangle
+  Matrix<index_t, 4> tetrahedra;      ///< one row per tetrahedron
 
   index_t n_vertices() const { return static_cast<index_t>(vertices.size()); }
-  index_t n_edges() const { return static_cast<index_t>(edges.size()) / 2; }
-  index_t n_triangles() const { return static_cast<index_t>(triangles.size()) / 3; }
-  index_t n_tetrahedra() const { return static_cast<index_t>(tetrahedra.size()) / 4; }
+  index_t n_edges() const { return edges.rows; }
+  index_t n_triangles() const { return triangles.rows; }
+  index_t n_tetrahedra() const { return tetrahedra.rows; }
 
   /// V - E + F - T: the Euler characteristic, a homotopy invariant.
   index_t euler_characteristic() const {

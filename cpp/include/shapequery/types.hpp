@@ -1,7 +1,8 @@
 // Shared vocabulary of the shapequery C++ API: index type, owning matrices and
-// non-owning mesh views. Standard library only.
+// non-owning views (of values and of meshes). Standard library only.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -29,6 +30,24 @@ struct Matrix {
   }
   T* row(index_t r) { return data.data() + static_cast<std::size_t>(r) * Cols; }
   const T* row(index_t r) const { return data.data() + static_cast<std::size_t>(r) * Cols; }
+  void push_row(const std::array<T, Cols>& values) {
+    data.insert(data.end(), values.begin(), values.end());
+    ++rows;
+  }
+  bool operator==(const Matrix& other) const { return rows == other.rows && data == other.data; }
+  bool operator!=(const Matrix& other) const { return !(*this == other); }
+};
+
+/// Non-owning view of `n` values, one per point, ball or pole (weights, radii,
+/// labels); `data` may be null when `n` is 0. The length travels with the
+/// pointer so that the query can check it against the points it belongs to.
+template <class T>
+struct VectorView {
+  const T* data = nullptr;
+  index_t n = 0;
+
+  const T& operator[](index_t i) const { return data[i]; }
+  bool empty() const { return n == 0; }
 };
 
 /// Non-owning view of a polygon mesh.

@@ -23,8 +23,7 @@ namespace shapequery {
 /// spheres within reach, doubling the reach from twice the depth of the
 /// deepest ball until a candidate is found within it. Parallel over the points.
 /// @throws InvalidInput for bad balls (see check_balls) or non-finite points
-SHAPEQUERY_EXPORT std::vector<double> union_distance(const PointsView& centers,
-                                                     const double* radii,
+SHAPEQUERY_EXPORT std::vector<double> union_distance(const BallsView& balls,
                                                      const PointsView& points);
 
 struct UnionBoundaryDistanceOptions {
@@ -53,7 +52,7 @@ struct UnionBoundaryDistance {
 /// tree over the samples).
 /// @throws InvalidInput for bad balls or samples, or per_ball < 1
 SHAPEQUERY_EXPORT UnionBoundaryDistance union_boundary_distance(
-    const PointsView& centers, const double* radii, const PointsView& samples,
+    const BallsView& balls, const PointsView& samples,
     const UnionBoundaryDistanceOptions& options = {});
 
 }  // namespace shapequery

@@ -39,21 +39,16 @@ struct UnionVolume {
   std::vector<double> ball_volumes;
 };
 
-/// Volume of the union of the balls (centers[i], radii[i]).
+/// Volume of the union of the balls.
 /// Exact: the power cell of every ball from the regular triangulation of the
 /// centres weighted by radii^2 (balls whose centres do not span 3-D, or fewer
 /// than 4, use the pairs of intersecting balls instead); each ball is cut by
 /// the power planes of its neighbours that cross it and the volume of the cut
 /// ball is integrated in closed form face by face (divergence theorem about the
 /// centre), so the error is rounding only.
-/// @param radii  n finite values >= 0
-/// @throws InvalidInput for non-finite centres or radii, negative radii, or
-///         fewer than 2 Monte Carlo samples
-SHAPEQUERY_EXPORT UnionVolume union_volume(const PointsView& centers, const double* radii,
+/// @throws InvalidInput for bad balls (see check_balls) or fewer than 2
+///         Monte Carlo samples
+SHAPEQUERY_EXPORT UnionVolume union_volume(const BallsView& balls,
                                            const UnionVolumeOptions& options = {});
-
-/// Throws InvalidInput unless `centers` are finite 3-D points and `radii` are
-/// n finite values >= 0 (the first offending ball is named).
-SHAPEQUERY_EXPORT void check_balls(const PointsView& centers, const double* radii);
 
 }  // namespace shapequery

@@ -50,7 +50,7 @@ struct PowerDiagram {
   /// ridge's vertices in cyclic order (CSR); an unbounded ridge starts with -1
   /// (the point at infinity), as in scipy. In 3-D the polygon turns
   /// counter-clockwise about the direction from the first point to the second.
-  std::vector<index_t> ridge_points;  ///< r x 2, first < second
+  Matrix<index_t, 2> ridge_points;  ///< one row per ridge, first < second
   std::vector<index_t> ridge_offsets;
   std::vector<index_t> ridge_vertices;
   bool clipped = false;

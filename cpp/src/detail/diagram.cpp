@@ -136,8 +136,7 @@ void ridges_2(const Triangulation& t, PowerDiagram& out) {
       const index_t nb = t.neighbors[3 * s + j];
       if (nb >= 0 && nb < s) continue;
       const index_t a = t.simplices[3 * s + (j + 1) % 3], b = t.simplices[3 * s + (j + 2) % 3];
-      out.ridge_points.push_back(std::min(a, b));
-      out.ridge_points.push_back(std::max(a, b));
+      out.ridge_points.push_row({std::min(a, b), std::max(a, b)});
       if (nb < 0) {
         out.ridge_vertices.push_back(-1);
         out.ridge_vertices.push_back(s);
@@ -287,7 +286,8 @@ void ridges_3(const Triangulation& t, const Incidence& inc, PowerDiagram& out) {
   });
   Ridges all;
   for (const auto& p : parts) all.append(p);
-  out.ridge_points = std::move(all.points);
+  out.ridge_points.rows = static_cast<index_t>(all.points.size() / 2);
+  out.ridge_points.data = std::move(all.points);
   out.ridge_vertices = std::move(all.vertices);
   out.ridge_offsets.resize(all.sizes.size() + 1);
   out.ridge_offsets[0] = 0;
