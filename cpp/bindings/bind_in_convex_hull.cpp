@@ -12,11 +12,8 @@ void bind_in_convex_hull(py::module_& m) {
         const PointsView q = as_points_view(queries, "queries");
         if (triangles.ndim() != 2 || triangles.shape(1) != 3)
           throw InvalidInput("triangles must have shape (m, 3)");
-        const index_t* t = triangles.data();
-        const index_t nt = triangles.shape(0);
-        std::vector<std::uint8_t> out = without_gil(
-            [&] { return in_convex_hull(v, t, nt, q, {tolerance, exact}); });
-        return to_numpy(std::move(out));
+        const MeshView hull = triangle_mesh_view(v.data, v.n, triangles.data(), triangles.shape(0));
+        return to_numpy(without_gil([&] { return in_convex_hull(hull, q, {tolerance, exact}); }));
       },
       py::arg("vertices").noconvert(), py::arg("triangles").noconvert(),
       py::arg("queries").noconvert(), py::arg("tolerance"), py::arg("exact"));

@@ -47,9 +47,12 @@ struct CubeMap {
 
 }  // namespace
 
-std::vector<std::uint8_t> in_convex_hull(const PointsView& vertices, const index_t* triangles,
-                                         index_t n_triangles, const PointsView& queries,
+std::vector<std::uint8_t> in_convex_hull(const MeshView& hull_mesh, const PointsView& queries,
                                          const InConvexHullOptions& options) {
+  if (!hull_mesh.is_triangle_mesh())
+    throw InvalidInput("the hull must be a triangle mesh, got polygons (offsets given)");
+  const PointsView vertices = points_view(hull_mesh.vertices, hull_mesh.n_vertices, 3);
+  const index_t* triangles = hull_mesh.indices;
   check_points(vertices, "vertices", 4);
   check_points(queries, "queries");
   if (vertices.dim != 3 || queries.dim != 3)
@@ -57,7 +60,7 @@ std::vector<std::uint8_t> in_convex_hull(const PointsView& vertices, const index
   if (!(options.tolerance >= 0) || !std::isfinite(options.tolerance))
     throw InvalidInput("tolerance must be finite and >= 0, got " +
                        std::to_string(options.tolerance));
-  const index_t nv = vertices.n, m = n_triangles;
+  const index_t nv = vertices.n, m = hull_mesh.n_faces;
   if (m < 4) throw InvalidInput("triangles: a closed hull has at least 4, got " + std::to_string(m));
   detail::HullTriangles hull;
   hull.vertices.resize(static_cast<std::size_t>(nv));
