@@ -8,9 +8,8 @@
 
 namespace shapequery {
 
-/// The dual complex of the union of the balls: the
-/// nerve of the balls cut by their power cells, homotopy equivalent to the
-/// union. It is the weighted alpha shape at alpha = 0 over CGAL's
+/// The dual complex of the union of the balls: the nerve of the balls cut by
+/// their power cells, homotopy equivalent to the union. It is the weighted alpha shape at alpha = 0 over CGAL's
 /// Regular_triangulation_3 (weights radii^2), classified with the exact
 /// predicates and the rule of CGAL's Fixed_alpha_shape_3 (every simplex it
 /// calls INTERIOR, REGULAR or SINGULAR is kept), on arrays and in parallel.
