@@ -147,8 +147,8 @@ def poles(points: ArrayLike, *, threads: int | None = None,
     if not math.isfinite(scale) or scale < 1:
         raise InvalidInputError(f"box_scale must be a finite number >= 1, got {box_scale!r}")
     d = _core.poles(p, thread_count(threads), scale)
-    return Poles(centers=d["centers"], radii=d["radii"], sample_poles=d["sample_poles"],
-                 from_box=d["from_box"].view(np.bool_), points=p)
+    return Poles(centers=d.centers, radii=d.radii, sample_poles=d.sample_poles,
+                 from_box=d.from_box.view(np.bool_), points=p)
 
 
 def check_poles(p: Float64Array, value: object) -> Poles:

@@ -63,7 +63,6 @@ def sample_surface(mesh: MeshLike, count: int, *, seed: int = 0) -> SurfaceSampl
     True
     """
     m = as_mesh(mesh)
-    points, face_index = _core.sample_surface(
-        *m._core_args, integer(count, "count"), rng_seed(seed))
-    return SurfaceSamples(points, face_index)
+    s = _core.sample_surface(*m._core_args, integer(count, "count"), rng_seed(seed))
+    return SurfaceSamples(s.points, s.face_index)
 

@@ -34,7 +34,10 @@ __all__ = [
 ]
 
 VolumeMethod = Literal["exact", "monte_carlo"]
-_METHOD = {"exact": 0, "monte_carlo": 1}
+_METHOD = {
+    "exact": _core.UnionVolumeMethod.exact,
+    "monte_carlo": _core.UnionVolumeMethod.monte_carlo,
+}
 
 
 def _balls(centers: ArrayLike, radii: ArrayLike) -> tuple[Float64Array, Float64Array]:
@@ -121,13 +124,11 @@ def union_volume(
     m = choice(method, "method", _METHOD)
     c, r = _balls(centers, radii)
     n_samples = integer(samples, "samples", minimum=2)
-    volume, error, per_ball = _core.union_volume(
-        c, r, m, n_samples, rng_seed(seed), thread_count(threads)
-    )
+    u = _core.union_volume(c, r, m, n_samples, rng_seed(seed), thread_count(threads))
     return UnionVolume(
-        volume=float(volume),
-        standard_error=float(error),
-        ball_volumes=per_ball if method == "exact" else None,
+        volume=float(u.volume),
+        standard_error=float(u.standard_error),
+        ball_volumes=u.ball_volumes if method == "exact" else None,
         method=str(method),
     )
 
@@ -241,10 +242,10 @@ def union_boundary_distance(
     """
     c, r = _balls(centers, radii)
     s = points_array(samples, "samples")
-    mx, mean, points, ball, distances = _core.union_boundary_distance(
+    u = _core.union_boundary_distance(
         c, r, s, integer(per_ball, "per_ball", minimum=1), rng_seed(seed)
     )
-    return UnionBoundaryDistance(float(mx), float(mean), points, ball, distances)
+    return UnionBoundaryDistance(float(u.max), float(u.mean), u.points, u.ball, u.distances)
 
 
 def dual_shape(centers: ArrayLike, radii: ArrayLike) -> SimplicialComplex:
@@ -284,5 +285,5 @@ def dual_shape(centers: ArrayLike, radii: ArrayLike) -> SimplicialComplex:
     (4, 6, 4, 1, 1)
     """
     c, r = _balls(centers, radii)
-    vertices, edges, triangles, tetrahedra = _core.dual_shape(c, r)
-    return SimplicialComplex(c, vertices, edges, triangles, tetrahedra)
+    k = _core.dual_shape(c, r)
+    return SimplicialComplex(c, k.vertices, k.edges, k.triangles, k.tetrahedra)
