@@ -46,8 +46,10 @@ step "mypy"
 python -m mypy python/shapequery
 
 step "pytest"
-# The consumer test runs in the fresh venv below, against the same wheel.
-python -m pytest tests/python -q -p no:cacheprovider --deselect tests/python/test_cpp_consumer.py
+# The consumer test runs in the fresh venv below, against the same wheel. Two processes
+# (pytest-xdist); pytest-benchmark, where installed, would refuse to run under them.
+python -m pytest tests/python -q -p no:cacheprovider -p no:benchmark -n "$jobs" \
+  --deselect tests/python/test_cpp_consumer.py
 
 step "docs (sphinx -W, the guide's examples)"
 SHAPEQUERY_DOCTESTS_RAN=1 docs/build.sh
