@@ -17,7 +17,6 @@ from __future__ import annotations
 import argparse
 import importlib
 import json
-import os
 import platform
 import subprocess
 import sys
@@ -27,11 +26,12 @@ from typing import Any, Callable
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _common import loadavg, machine_facts, machine_line  # noqa: E402
+from _samples import find_mesh, stand_in_mesh  # noqa: E402
 from bench_mesh_queries import measure  # noqa: E402  (same timing rules)
 
 REPO = Path(__file__).resolve().parent.parent
-DATA = REPO.parent / "shared" / "data" / "meshes"
-REAL_MESH = DATA / "derived" / "armadillo_sub2.ply"
+REAL_MESH = "derived/armadillo_sub2.ply"  # relative to the mesh folder
 
 
 def peer(name: str) -> Any:
@@ -88,7 +88,8 @@ def main() -> int:
     ap.add_argument("--scale", type=float, default=1.0, help="multiplies every input size")
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--peer-repeat", type=int, default=1, help="repetitions of the slow peers")
-    ap.add_argument("--mesh", default=str(REAL_MESH), help="real mesh for the OBB case")
+    ap.add_argument("--mesh", help=f"real mesh for the OBB case (default {REAL_MESH}, else "
+                    "a vendored mesh subdivided to over 10^6 faces)")
     ap.add_argument("--json", help="write all rows here")
     ap.add_argument("--strict", action="store_true", help="exit 1 if a target fails")
     ap.add_argument("--slow", action="store_true", help="also run Open3D's hull on the sphere")
@@ -103,12 +104,8 @@ def main() -> int:
     rng = np.random.default_rng(0)
     size = lambda n: max(1000, int(n * args.scale))  # noqa: E731
     r, pr = args.repeat, args.peer_repeat
-    try:
-        load = os.getloadavg()
-    except OSError:
-        load = (float("nan"),) * 3
     print(f"shapequery {sq.__version__}, {platform.processor() or platform.machine()}, "
-          f"{os.cpu_count()} cores, load {load[0]:.2f} {load[1]:.2f} {load[2]:.2f}")
+          f"{machine_line()}, load {loadavg()}")
     cases: list[Case] = []
 
     hull_answer = lambda h: {"vertices": len(h.vertex_indices), "volume": h.volume}  # noqa: E731
@@ -167,8 +164,14 @@ def main() -> int:
     cases.append(c)
 
     obb_inputs = [("obb_ball", f"oriented bounding box of {size(10**5)} points in a ball", ball(rng, size(10**5)))]
-    mesh_path = Path(args.mesh)
-    if mesh_path.is_file() and trimesh:
+    mesh_path = Path(args.mesh) if args.mesh else find_mesh(REAL_MESH)
+    if mesh_path is None:
+        stand_in, what = stand_in_mesh()
+        print(f"\n  (real-mesh OBB case: {REAL_MESH} not found; using {what})")
+        verts = np.asarray(stand_in.vertices)
+        obb_inputs.append(("obb_mesh", f"oriented bounding box of {what} ({len(verts)} vertices)",
+                           verts))
+    elif mesh_path.is_file() and trimesh:
         verts = np.ascontiguousarray(trimesh.load(mesh_path, process=False, force="mesh").vertices, dtype=np.float64)
         obb_inputs.append(("obb_mesh", f"oriented bounding box of {mesh_path.name} ({len(verts)} vertices)", verts))
     else:
@@ -233,17 +236,14 @@ def main() -> int:
     for label, ok in results:
         print(f"  {'SKIP' if ok is None else 'PASS' if ok else 'FAIL'}  {label}")
         failed |= ok is False
-    try:
-        load = os.getloadavg()
-    except OSError:
-        pass
-    print(f"load at the end {load[0]:.2f} {load[1]:.2f} {load[2]:.2f}")
+    load = loadavg()
+    print(f"load at the end {load}")
     if args.json:
         commit = subprocess.run(["git", "-C", str(REPO), "rev-parse", "HEAD"], capture_output=True,
                                 text=True).stdout.strip()
         Path(args.json).parent.mkdir(parents=True, exist_ok=True)
         Path(args.json).write_text(json.dumps({
-            "commit": commit, "machine": platform.platform(), "cores": os.cpu_count(), "load": load,
+            "commit": commit, "machine": machine_facts(), "load": load,
             "scale": args.scale, "cases": [{"name": c.name, "description": c.description, "rows": c.rows}
                                            for c in cases],
             "targets": [{"label": l, "ok": ok} for l, ok in results]}, indent=1))

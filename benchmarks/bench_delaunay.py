@@ -25,7 +25,6 @@ seconds per call). See benchmarks/README.md.
 from __future__ import annotations
 
 import argparse
-import gc
 import json
 import os
 import platform
@@ -34,26 +33,15 @@ import shutil
 import subprocess
 import sys
 import tempfile
-import time
 from pathlib import Path
 from typing import Any, Callable
 
 import numpy as np
-from _samples import torus_samples  # benchmarks/ is on sys.path when run as a script
+from _common import best_of, loadavg, machine_facts, machine_line  # benchmarks/ is on sys.path
+from _samples import torus_samples
 
 REPO = Path(__file__).resolve().parent.parent
 RAW_SOURCE = REPO / "benchmarks" / "cgal_raw"
-
-
-def best_of(fn: Callable[[], Any], repeat: int) -> tuple[float, Any]:
-    best, result = float("inf"), None
-    for _ in range(repeat):
-        result = None
-        gc.collect()
-        start = time.perf_counter()
-        result = fn()
-        best = min(best, time.perf_counter() - start)
-    return best, result
 
 
 def uniform(n: int, seed: int = 0) -> np.ndarray:
@@ -103,13 +91,6 @@ def run_raw(exe: Path, mode: str, points: np.ndarray, weights: np.ndarray | None
         os.unlink(path)
 
 
-def loadavg() -> str:
-    try:
-        return " ".join(f"{x:.2f}" for x in os.getloadavg())
-    except OSError:
-        return "?"
-
-
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--sizes", default="1e5,1e6,3e6", help="uniform point counts")
@@ -148,7 +129,7 @@ def main(argv: list[str] | None = None) -> int:
         m = int(float(args.surface))
         datasets.append((f"torus {m:,} (noisy)", lambda: torus_samples(m), True))
 
-    print(f"shapequery {sq.__version__}, {platform.machine()} {cores} cores, "
+    print(f"shapequery {sq.__version__}, {machine_line()}, "
           f"python {platform.python_version()}, numpy {np.__version__}")
     print(f"load average at start: {loadavg()}\n")
     rows: list[dict] = []
@@ -262,8 +243,7 @@ def main(argv: list[str] | None = None) -> int:
         Path(args.json).write_text(json.dumps({
             "rows": rows,
             "targets": [{"label": a, "ok": b, "figure": c} for a, b, c in targets],
-            "machine": {"cores": cores, "platform": platform.platform(),
-                        "python": platform.python_version()},
+            "machine": {**machine_facts(), "python": platform.python_version()},
             "peak_rss_mb": peak,
         }, indent=1))
     return 0

@@ -1,7 +1,7 @@
 #!/usr/bin/env python
 """Benchmark mass_properties and contains against trimesh and libigl.
 
-    python benchmarks/bench_mass_properties.py [--mesh PATH | --icosphere N]
+    python benchmarks/bench_mass_properties.py [--mesh PATH | --icosphere N] [--shuffle]
         [--points N] [--repeat N] [--peer-repeat N] [--contains-repeat N] [--json OUT]
 
 On the same arrays in one process: ``sq.mass_properties`` (with each closure check)
@@ -24,8 +24,8 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _common import loadavg, machine_line  # noqa: E402
 from bench_mesh_queries import (  # noqa: E402  (the shared timing and reporting helpers)
-    _loadavg,
     git_info,
     import_peers,
     load_mesh,
@@ -53,8 +53,10 @@ def ms(t) -> str:
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    parser.add_argument("--mesh", help="mesh file (default: armadillo_sub2.ply beside the checkout)")
+    parser.add_argument("--mesh", help="mesh file (default: derived/armadillo_sub2.ply from the "
+                        "outside data, else a subdivided vendored mesh; see bench_mesh_queries)")
     parser.add_argument("--icosphere", type=int, help="use shapequery.primitives.icosphere(N)")
+    parser.add_argument("--shuffle", action="store_true", help="the mesh's vertices in random order")
     parser.add_argument("--points", type=int, default=10**6, help="contains query points (1e6)")
     parser.add_argument("--repeat", type=int, default=5, help="timed runs of shapequery (best taken)")
     parser.add_argument("--peer-repeat", type=int, default=None, help="timed runs of the peers")
@@ -67,8 +69,8 @@ def main(argv=None) -> int:
 
     import shapequery as sq
 
-    load_start = _loadavg()
-    mesh, name, loader = load_mesh(args.mesh, args.icosphere)
+    load_start = loadavg()
+    mesh, name, loader = load_mesh(args.mesh, args.icosphere, args.shuffle)
     mesh = shared_mesh(mesh)
     V, F = np.array(mesh.vertices), np.array(mesh.triangles)  # writable copies for the peers
     peers = import_peers([p for p in args.peers.split(",") if p])
@@ -78,7 +80,7 @@ def main(argv=None) -> int:
         if isinstance(peers.get(p), str):
             print(f"{p}: {peers[p]}")
     print(f"mesh: {name} ({loader}): {mesh.n_vertices} vertices, {mesh.n_faces} faces")
-    print(f"load average at start: {load_start}")
+    print(f"machine: {machine_line()}; load average at start: {load_start}")
     peer_repeat = args.peer_repeat or args.repeat
 
     # ------------------------------------------------------------------ mass properties
@@ -179,7 +181,7 @@ def main(argv=None) -> int:
         results.append((CONTAINS_TARGET[0], ratio, ratio >= CONTAINS_TARGET[1]))
     for label, ratio, ok in results:
         print(f"  {'PASS' if ok else 'FAIL'}  {label}: {ratio:.1f}")
-    load_end = _loadavg()
+    load_end = loadavg()
     print(f"\nload average at end: {load_end}")
 
     if args.json:
@@ -218,7 +220,8 @@ if pytest is not None:
     def bench_inputs():
         pytest.importorskip("pytest_benchmark")
         ico = os.environ.get("SHAPEQUERY_BENCH_ICOSPHERE")
-        mesh, _, _ = load_mesh(os.environ.get("SHAPEQUERY_BENCH_MESH"), int(ico) if ico else None)
+        mesh, _, _ = load_mesh(os.environ.get("SHAPEQUERY_BENCH_MESH"), int(ico) if ico else None,
+                               os.environ.get("SHAPEQUERY_BENCH_SHUFFLE") == "1")
         mesh = shared_mesh(mesh)
         V, F = np.array(mesh.vertices), np.array(mesh.triangles)
         n = int(os.environ.get("SHAPEQUERY_BENCH_POINTS", "100000"))

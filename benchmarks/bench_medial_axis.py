@@ -18,7 +18,9 @@ its own (so that its peak RSS is its own, read from ``wait4``):
   Skipped with a message when ``--powercrust`` is not given or not executable.
 
 Shapes: ``torus`` (area-uniform samples of a torus, R = 1, r = 0.35) and the surfaces
-of data meshes (``armadillo``, ``bunny`` from ../shared/data/meshes), sampled with
+of data meshes (``armadillo``, ``bunny`` from $SHAPEQUERY_TEST_DATA, default
+../shared/data/meshes; ``fixed_top``, vendored in tests/data/meshes, stands in for
+those that are absent), sampled with
 ``sq.sample_surface``; every shape is scaled to a bounding-box diagonal of 2 and gets
 Gaussian noise of 1e-5 (exactly cospherical or coplanar samples force CGAL's exact
 arithmetic; powercrust rounds to a 1e-6 grid anyway).
@@ -45,17 +47,13 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from _common import loadavg, machine_facts, machine_line  # benchmarks/ is on sys.path
+from _samples import DATA, VENDORED, find_mesh
 
 REPO = Path(__file__).resolve().parent.parent
-DATA = REPO.parent / "shared" / "data" / "meshes"
-MESHES = {"armadillo": "libigl/armadillo.obj", "bunny": "libigl/bunny.off"}
-
-
-def loadavg() -> str:
-    try:
-        return " ".join(f"{x:.2f}" for x in os.getloadavg())
-    except OSError:
-        return "?"
+MESHES = {"armadillo": "libigl/armadillo.obj", "bunny": "libigl/bunny.off",
+          "fixed_top": "trimesh/fixed_top.ply"}
+STAND_IN = "fixed_top"  # vendored: a clone alone has it
 
 
 def torus_samples(n: int, rng: np.random.Generator, major: float = 1.0,
@@ -80,7 +78,7 @@ def samples(shape: str, n: int, seed: int) -> np.ndarray:
     if shape == "torus":
         p = torus_samples(n, rng)
     else:
-        mesh = sq.load(DATA / MESHES[shape])
+        mesh = sq.load(find_mesh(MESHES[shape]))
         p = sq.sample_surface(mesh, n, seed=seed).points
     lo, hi = p.min(axis=0), p.max(axis=0)
     p = (p - (lo + hi) / 2) * (2 / np.linalg.norm(hi - lo))
@@ -218,13 +216,19 @@ def main(argv: list[str] | None = None) -> int:
         exe = None
     elif not exe:
         print("powercrust: not given (--powercrust PATH); skipped")
+    shapes: list[str] = []
     for shape in args.shapes.split(","):
-        if shape != "torus" and not (DATA / MESHES.get(shape, "?")).is_file():
-            print(f"{shape}: data mesh not found under {DATA}; skipped")
-    shapes = [s for s in args.shapes.split(",")
-              if s == "torus" or (s in MESHES and (DATA / MESHES[s]).is_file())]
+        if shape != "torus" and shape not in MESHES:
+            print(f"{shape}: unknown shape; skipped")
+            continue
+        if shape != "torus" and find_mesh(MESHES[shape]) is None:
+            print(f"{shape}: data mesh not found under {VENDORED} or {DATA}; "
+                  f"sampling {STAND_IN} instead")
+            shape = STAND_IN
+        if shape not in shapes:
+            shapes.append(shape)
     sizes = [int(float(s)) for s in args.sizes.split(",") if s]
-    print(f"machine: {platform.machine()}, {os.cpu_count()} cores; python {platform.python_version()}")
+    print(f"machine: {machine_line()}; python {platform.python_version()}")
     records: list[dict[str, Any]] = []
     folder = tempfile.mkdtemp(prefix="bench_medial_")
     try:
@@ -249,8 +253,7 @@ def main(argv: list[str] | None = None) -> int:
     summary(records)
     if args.json:
         with open(args.json, "w") as f:
-            json.dump({"machine": platform.platform(), "cores": os.cpu_count(),
-                       "records": records}, f, indent=1)
+            json.dump({"machine": machine_facts(), "records": records}, f, indent=1)
     return 0
 
 

@@ -3,7 +3,7 @@
 
 Script mode (the main use)::
 
-    python benchmarks/bench_mesh_queries.py [--mesh PATH | --icosphere N]
+    python benchmarks/bench_mesh_queries.py [--mesh PATH | --icosphere N] [--shuffle]
                                             [--repeat N] [--json OUT]
 
 times every query on the same arrays in one process, takes the best of
@@ -18,7 +18,12 @@ pytest-benchmark mode::
 
 collects one benchmark per (query, library); the mesh comes from
 ``SHAPEQUERY_BENCH_MESH`` (a path) or ``SHAPEQUERY_BENCH_ICOSPHERE`` (a subdivision
-level), else the default mesh below.
+level), else the default mesh below; ``SHAPEQUERY_BENCH_SHUFFLE=1`` shuffles its vertices.
+
+The default mesh is derived/armadillo_sub2.ply (1,383,712 faces) from the outside data
+(``$SHAPEQUERY_TEST_DATA``, default ../shared/data/meshes). On a clone alone its stand-in
+is the vendored trimesh/fixed_top.ply subdivided 1-to-4 four times (1,221,632 faces), in
+the vertex order subdivision gives; ``--shuffle`` puts the vertices in random order.
 """
 
 from __future__ import annotations
@@ -40,11 +45,11 @@ from typing import Any, Callable
 
 import numpy as np
 
-# ../shared beside the checkout (as CI lays it out)
-DEFAULT_MESH = str(
-    Path(__file__).resolve().parents[2] / "shared" / "data" / "meshes" / "derived" / "armadillo_sub2.ply"
-)
-FALLBACK_ICOSPHERE = 8  # 1,310,720 faces: about the size of the default mesh
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _common import l3_cache, loadavg  # noqa: E402
+from _samples import find_mesh, shuffled, stand_in_mesh  # noqa: E402
+
+DEFAULT_MESH = "derived/armadillo_sub2.ply"  # relative to the mesh folder
 REPO = Path(__file__).resolve().parent.parent
 PEER_NAMES = ("trimesh", "igl", "open3d")
 THREAD_VARS = ("OMP_NUM_THREADS", "IGL_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
@@ -188,8 +193,20 @@ def per_call_us(fn: Callable[[], Any], calls: int = 2000, repeat: int = 5) -> fl
 # --------------------------------------------------------------------------- inputs
 
 
-def load_mesh(path: str | None, icosphere: int | None):
-    """(sq.Mesh, description). shapequery.load when it works, else trimesh for the file."""
+def load_mesh(path: str | None, icosphere: int | None, shuffle: bool = False):
+    """(sq.Mesh, description, loader): the file, the icosphere, or the default mesh (its
+    stand-in where it is absent); with ``shuffle``, its vertices in random order.
+    shapequery.load reads the file when it can, else trimesh."""
+    import shapequery as sq
+
+    mesh, source, loader = _load_mesh(path, icosphere)
+    if not shuffle:
+        return mesh, source, loader
+    vertices, faces = shuffled(np.asarray(mesh.vertices), np.asarray(mesh.triangles))
+    return sq.Mesh(vertices, faces), f"{source}, vertices shuffled", loader
+
+
+def _load_mesh(path: str | None, icosphere: int | None):
     import shapequery as sq
 
     if icosphere is not None:
@@ -199,14 +216,12 @@ def load_mesh(path: str | None, icosphere: int | None):
             "shapequery.primitives",
         )
     if path is None:
-        path = DEFAULT_MESH
-        if not os.path.exists(path):
-            print(f"note: default mesh {path} not found; using icosphere({FALLBACK_ICOSPHERE})")
-            return (
-                sq.primitives.icosphere(FALLBACK_ICOSPHERE),
-                f"icosphere({FALLBACK_ICOSPHERE})",
-                "shapequery.primitives",
-            )
+        found = find_mesh(DEFAULT_MESH)
+        if found is None:
+            mesh, source = stand_in_mesh()
+            print(f"note: default mesh {DEFAULT_MESH} not found; using {source}")
+            return mesh, source, "shapequery.load + benchmarks/_samples.subdivide"
+        path = str(found)
     try:
         mesh = sq.as_mesh(sq.load(path))
         loader = "shapequery.load"
@@ -688,6 +703,7 @@ def machine_info() -> dict:
         info["cpu_model"] = fields.get("model name", "unknown")
         info["cpu_mhz"] = fields.get("cpu MHz")
         info["cache_size"] = fields.get("cache size")
+        info["l3_cache"] = l3_cache()
         info["cores_per_socket"] = fields.get("cpu cores")
         flags = set(fields.get("flags", "").split())
         info["simd"] = [f for f in ("sse4_2", "avx", "avx2", "fma", "avx512f") if f in flags]
@@ -699,16 +715,9 @@ def machine_info() -> dict:
                 info["mem_total"] = line.split(":", 1)[1].strip()
     except OSError:
         pass
-    info["loadavg_start"] = _loadavg()
+    info["loadavg_start"] = loadavg()
     info["thread_env"] = {k: os.environ[k] for k in THREAD_VARS if k in os.environ}
     return info
-
-
-def _loadavg() -> str | None:
-    try:
-        return " ".join(Path("/proc/loadavg").read_text().split()[:3])
-    except OSError:
-        return None
 
 
 def versions(peers: dict) -> dict:
@@ -857,6 +866,9 @@ def main(argv=None) -> int:
         help="use shapequery.primitives.icosphere(N) (20 * 4**N faces)",
     )
     ap.add_argument(
+        "--shuffle", action="store_true", help="put the mesh's vertices in random order"
+    )
+    ap.add_argument(
         "--repeat", type=int, default=5, help="timed repetitions, best taken (default 5)"
     )
     ap.add_argument(
@@ -903,7 +915,7 @@ def main(argv=None) -> int:
 
     machine = machine_info()
     peers = import_peers({p.strip() for p in args.peers.split(",") if p.strip()})
-    mesh, source, loader = load_mesh(args.mesh, args.icosphere)
+    mesh, source, loader = load_mesh(args.mesh, args.icosphere, args.shuffle)
     if not mesh.is_triangle_mesh:
         print("error: the benchmark needs a triangle mesh (the peers take (m, 3) faces)")
         return 2
@@ -915,7 +927,7 @@ def main(argv=None) -> int:
     print(
         f"machine : {machine['cpu_model']}, {machine.get('cores_per_socket')} cores/socket, "
         f"{machine['cpu_count']} logical CPUs ({machine.get('affinity_cpus')} usable), "
-        f"{machine.get('cache_size')} cache, {machine.get('mem_total')}; "
+        f"L3 {machine.get('l3_cache')}, {machine.get('mem_total')}; "
         f"SIMD {'/'.join(machine.get('simd', []))}"
     )
     print(
@@ -968,7 +980,7 @@ def main(argv=None) -> int:
         floor_fn(mesh), setup=lambda: evict.sum(), repeat=args.repeat
     )
     evict = None  # release the 1 GiB
-    machine["loadavg_end"] = _loadavg()
+    machine["loadavg_end"] = loadavg()
 
     libs = [lib for lib in PEER_NAMES if any((c.key, lib) in results for c in cases)]
     print()
@@ -1084,7 +1096,8 @@ if pytest is not None:
     def bench_cases():
         pytest.importorskip("pytest_benchmark")
         ico = os.environ.get("SHAPEQUERY_BENCH_ICOSPHERE")
-        mesh, _, _ = load_mesh(os.environ.get("SHAPEQUERY_BENCH_MESH"), int(ico) if ico else None)
+        mesh, _, _ = load_mesh(os.environ.get("SHAPEQUERY_BENCH_MESH"), int(ico) if ico else None,
+                               os.environ.get("SHAPEQUERY_BENCH_SHUFFLE") == "1")
         mesh = shared_mesh(mesh)
         peers = import_peers(set(PEER_NAMES))
         return {c.key: c for c in build_cases(mesh, peers)}, mesh, peers

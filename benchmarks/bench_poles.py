@@ -22,36 +22,24 @@ benchmarks/README.md.
 from __future__ import annotations
 
 import argparse
-import gc
 import json
 import os
 import platform
 import subprocess
 import sys
-import time
 from pathlib import Path
-from typing import Any, Callable
 
 import numpy as np
-from _samples import torus_samples  # benchmarks/ is on sys.path when run as a script
+from _common import (  # benchmarks/ is on sys.path
+    best_of_with_cpu,
+    loadavg,
+    machine_facts,
+    machine_line,
+)
+from _samples import torus_samples
 
 REPO = Path(__file__).resolve().parent.parent
 TARGET = 1.3
-
-
-def best_of(fn: Callable[[], Any], repeat: int) -> tuple[float, float, Any]:
-    """Best wall time of `repeat` calls, the process CPU time of that call, the result.
-    (CPU time is the steadier figure on a busy machine for sequential runs.)"""
-    best, cpu, result = float("inf"), float("inf"), None
-    for _ in range(repeat):
-        result = None
-        gc.collect()
-        start, cstart = time.perf_counter(), time.process_time()
-        result = fn()
-        wall, c = time.perf_counter() - start, time.process_time() - cstart
-        if wall < best:
-            best, cpu = wall, c
-    return best, cpu, result
 
 
 def box_corners(points: np.ndarray, scale: float = 2.0) -> np.ndarray:
@@ -98,13 +86,6 @@ def scipy_poles(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return radius[first], radius[second]
 
 
-def loadavg() -> str:
-    try:
-        return " ".join(f"{x:.2f}" for x in os.getloadavg())
-    except OSError:
-        return "?"
-
-
 def git_commit() -> str:
     try:
         return subprocess.run(["git", "-C", str(REPO), "rev-parse", "HEAD"], check=True,
@@ -141,7 +122,7 @@ def main(argv: list[str] | None = None) -> int:
         except ImportError:
             print("scipy: skipped (not installed)")
 
-    print(f"shapequery {sq.__version__}, {platform.platform()}, {cores} cores, "
+    print(f"shapequery {sq.__version__}, {platform.platform()}, {machine_line()}, "
           f"load {loadavg()}")
     rows: list[dict] = []
     targets: list[tuple[str, bool]] = []
@@ -151,8 +132,10 @@ def main(argv: list[str] | None = None) -> int:
             for _ in range(args.warmup):  # first calls pay the page faults of fresh memory
                 sq.delaunay(points, threads=t)
                 sq.poles(points, threads=t)
-            td, cd, _ = best_of(lambda p=points, t=t: sq.delaunay(p, threads=t), args.repeat)
-            tp, cp, poles = best_of(lambda p=points, t=t: sq.poles(p, threads=t), args.repeat)
+            td, cd, _ = best_of_with_cpu(lambda p=points, t=t: sq.delaunay(p, threads=t),
+                                         args.repeat)
+            tp, cp, poles = best_of_with_cpu(lambda p=points, t=t: sq.poles(p, threads=t),
+                                             args.repeat)
             row = {"n": n, "threads": t, "delaunay": td, "poles": tp, "ratio": tp / td,
                    "delaunay_cpu": cd, "poles_cpu": cp, "cpu_ratio": cp / cd,
                    "n_poles": len(poles), "load": loadavg()}
@@ -164,7 +147,7 @@ def main(argv: list[str] | None = None) -> int:
                 targets.append((f"poles within {TARGET}x of delaunay, n={n}, threads={t}",
                                 tp <= TARGET * td))
         if have_scipy and n <= args.scipy_max:
-            ts, _, (r1, r2) = best_of(lambda p=points: scipy_poles(p), args.repeat)
+            ts, _, (r1, r2) = best_of_with_cpu(lambda p=points: scipy_poles(p), args.repeat)
             ours = sq.poles(points, threads=1)
             agree = bool(np.allclose(r1, ours.first_radius, rtol=1e-6)
                          and np.allclose(r2, ours.second_radius, rtol=1e-6))
@@ -181,7 +164,7 @@ def main(argv: list[str] | None = None) -> int:
         Path(args.json).parent.mkdir(parents=True, exist_ok=True)
         Path(args.json).write_text(json.dumps({
             "rows": rows, "targets": [{"name": n, "pass": ok} for n, ok in targets],
-            "machine": platform.platform(), "cores": cores, "python": sys.version,
+            "machine": machine_facts(), "python": sys.version,
             "shapequery": sq.__version__, "commit": git_commit()}, indent=1))
     return 0
 

@@ -18,31 +18,17 @@ library labels poles: powercrust (the C program) is measured end to end by
 from __future__ import annotations
 
 import argparse
-import gc
 import json
-import os
-import platform
 import sys
-import time
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
-from _samples import torus_samples  # benchmarks/ is on sys.path when run as a script
+from _common import best_of, loadavg, machine_facts, machine_line  # benchmarks/ is on sys.path
+from _samples import DATA, VENDORED, find_mesh, torus_samples
 
-REPO = Path(__file__).resolve().parent.parent
-DATA = REPO.parent / "shared" / "data" / "meshes"
-
-
-def best_of(fn: Callable[[], Any], repeat: int) -> tuple[float, Any]:
-    best, result = float("inf"), None
-    for _ in range(repeat):
-        result = None
-        gc.collect()
-        start = time.perf_counter()
-        result = fn()
-        best = min(best, time.perf_counter() - start)
-    return best, result
+# Sampled where the --mesh is absent: vendored, closed (so the labels have an oracle).
+STAND_IN = "trimesh/fixed_top.ply"
 
 
 def mesh_samples(mesh: Any, n: int, seed: int = 2, noise: float = 1e-4) -> np.ndarray:
@@ -53,13 +39,6 @@ def mesh_samples(mesh: Any, n: int, seed: int = 2, noise: float = 1e-4) -> np.nd
     v = np.asarray(mesh.vertices)
     diag = np.linalg.norm(v.max(0) - v.min(0))
     return p + np.random.default_rng(seed).normal(scale=noise * diag, size=p.shape)
-
-
-def loadavg() -> str:
-    try:
-        return " ".join(f"{x:.2f}" for x in os.getloadavg())
-    except OSError:
-        return "?"
 
 
 def run(sq: Any, name: str, samples: np.ndarray, mesh: Any, threads: int | None,
@@ -93,7 +72,8 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--sizes", default="1e4,1e5", help="sample counts")
     ap.add_argument("--mesh", default="libigl/bunny.off",
-                    help="real mesh under ../shared/data/meshes ('' to skip)")
+                    help="real mesh under tests/data/meshes or $SHAPEQUERY_TEST_DATA "
+                         f"('' to skip; {STAND_IN} where it is absent)")
     ap.add_argument("--threads", type=int, default=None, help="None = one per core")
     ap.add_argument("--repeat", type=int, default=1)
     ap.add_argument("--json", help="write all figures here")
@@ -102,18 +82,21 @@ def main(argv: list[str] | None = None) -> int:
     import shapequery as sq
 
     sizes = [int(float(s)) for s in args.sizes.split(",") if s]
+    print(f"shapequery {sq.__version__}, {machine_line()}, load {loadavg()}")
     mesh = None
     if args.mesh:
-        path = DATA / args.mesh
-        if path.exists():
-            mesh = sq.load(path)
+        path = find_mesh(args.mesh) or find_mesh(STAND_IN)
+        if path is None:
+            print(f"{args.mesh}: skipped (neither it nor {STAND_IN} under {VENDORED} or {DATA})")
         else:
-            print(f"{args.mesh}: skipped (not found under {DATA})")
+            if not path.match(args.mesh):
+                print(f"{args.mesh}: not found under {VENDORED} or {DATA}; sampling {STAND_IN}")
+            mesh = sq.load(path)
     rows = []
     for n in sizes:
         datasets = [("torus", torus_samples(n), None)]
         if mesh is not None:
-            datasets.append((Path(args.mesh).stem, mesh_samples(mesh, n), mesh))
+            datasets.append((path.stem, mesh_samples(mesh, n), mesh))
         for name, samples, m in datasets:
             row = run(sq, name, samples, m, args.threads, args.repeat)
             rows.append(row)
@@ -133,8 +116,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"  {row['dataset']:10s} n={row['n']:>8d}  labels {row['label_poles'] / row['regular_triangulation']:5.2f}x"
               f"  crust+shape {row['power_crust'] / row['regular_triangulation']:5.2f}x")
     if args.json:
-        meta = {"machine": platform.platform(), "python": sys.version.split()[0],
-                "cpus": os.cpu_count()}
+        meta = {"machine": machine_facts(), "python": sys.version.split()[0]}
         Path(args.json).write_text(json.dumps({"meta": meta, "rows": rows}, indent=2))
     return 0
 

@@ -24,25 +24,12 @@ on a busy machine the times are noisy. See benchmarks/README.md.
 from __future__ import annotations
 
 import argparse
-import gc
 import json
-import os
 import platform
-import time
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
-
-
-def best_of(fn: Callable[[], Any], repeat: int) -> tuple[float, Any]:
-    best, result = float("inf"), None
-    for _ in range(repeat):
-        result = None
-        gc.collect()
-        start = time.perf_counter()
-        result = fn()
-        best = min(best, time.perf_counter() - start)
-    return best, result
+from _common import best_of, loadavg, machine_facts, machine_line  # benchmarks/ is on sys.path
 
 
 def random_balls(n: int, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
@@ -71,13 +58,6 @@ def scipy_monte_carlo(c: np.ndarray, r: np.ndarray, samples: int, seed: int = 0,
     return vol * frac, vol * np.sqrt(frac * (1 - frac) / samples)
 
 
-def loadavg() -> str:
-    try:
-        return " ".join(f"{x:.2f}" for x in os.getloadavg())
-    except OSError:
-        return "?"
-
-
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--sizes", default="1e4,1e5", help="ball counts")
@@ -102,8 +82,8 @@ def main(argv: list[str] | None = None) -> int:
     # The first parallel triangulation starts TBB's workers: not a cost of any query.
     sq.regular_triangulation(np.random.default_rng(9).random((2000, 3)), np.zeros(2000),
                              threads=2)
-    print(f"load average before: {loadavg()}  (cores: {os.cpu_count()})")
-    results: dict[str, Any] = {"machine": platform.platform(), "python": platform.python_version(),
+    print(f"{machine_line()}; load average before: {loadavg()}")
+    results: dict[str, Any] = {"machine": machine_facts(), "python": platform.python_version(),
                                "load_before": loadavg(), "runs": []}
     for n in sizes:
         c, r = random_balls(n)
