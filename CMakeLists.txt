@@ -53,6 +53,8 @@ set(SHAPEQUERY_SOURCES
   cpp/src/angle_deficits.cpp
   cpp/src/gaussian_curvature.cpp
   cpp/src/topology.cpp
+  cpp/src/detail/mass_integrals.cpp
+  cpp/src/detail/closure.cpp
   cpp/src/mass_properties.cpp
   cpp/src/contains.cpp
   cpp/src/centroid.cpp
@@ -66,9 +68,11 @@ set(SHAPEQUERY_SOURCES
   cpp/src/minimal_enclosing_ball.cpp
   cpp/src/minimal_enclosing_circle.cpp
   cpp/src/oriented_bounding_box.cpp
+  cpp/src/detail/obb_exact.cpp
   cpp/src/bounding_cylinder.cpp
   cpp/src/detail/vertex_groups.cpp
   cpp/src/detail/diagram.cpp
+  cpp/src/detail/clip_cells.cpp
   cpp/src/delaunay.cpp
   cpp/src/regular_triangulation.cpp
   cpp/src/voronoi.cpp

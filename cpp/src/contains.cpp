@@ -2,7 +2,6 @@
 
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/internal/Side_of_triangle_mesh/Point_inside_vertical_ray_cast.h>
 
 #include <algorithm>
@@ -19,6 +18,7 @@
 #include "detail/checks.hpp"
 #include "detail/geometry.hpp"
 #include "detail/inside_test.hpp"
+#include "detail/kernel.hpp"
 #include "detail/parallel.hpp"
 #include "detail/vertex_links.hpp"
 #include "detail/winding_tree.hpp"
@@ -29,9 +29,9 @@ namespace shapequery {
 namespace detail {
 namespace {
 
-// Epick: the ray-triangle predicates are exact (filtered), which is all the
-// parity test needs; it constructs nothing.
-using K = CGAL::Epick;
+// The ray-triangle predicates are exact (filtered), which is all the parity
+// test needs; it constructs nothing.
+using K = Kernel;
 
 struct Soup {  // triangles over a vertex array
   const double* vertices;
@@ -247,35 +247,19 @@ InsideTest::InsideTest(const MeshView& mesh) : impl_(new Impl) {
     r[2] = d.cell_y(std::max<double>(b.y0, d.box[1]));
     r[3] = d.cell_y(std::min<double>(b.y1, d.box[4]));
   };
-  // Counting sort of (cell, triangle) pairs on all cores: every worker counts
-  // its slice of triangles, then writes them after the earlier workers' ones.
-  const index_t n_cells = d.gx * d.gy;
-  const int workers = worker_count(n_triangles);
-  std::vector<std::vector<index_t>> cursor(static_cast<std::size_t>(workers));
-  parallel_for(n_triangles, workers, [&](int w, index_t begin, index_t end) {
-    std::vector<index_t>& count = cursor[w];
-    count.assign(static_cast<std::size_t>(n_cells), 0);
-    index_t r[4];
-    for (index_t t = begin; t < end; ++t) {
-      cell_range(t, r);
-      for (index_t iy = r[2]; iy <= r[3]; ++iy)
-        for (index_t ix = r[0]; ix <= r[1]; ++ix) ++count[iy * d.gx + ix];
-    }
-  });
-  d.cell_first.assign(static_cast<std::size_t>(n_cells + 1), 0);
-  index_t running = 0;
-  for (index_t c = 0; c < n_cells; ++c) {
-    d.cell_first[c] = running;
-    for (auto& count : cursor) {
-      const index_t here = count[c];
-      count[c] = running;
-      running += here;
-    }
-  }
-  d.cell_first[n_cells] = running;
-  d.cell_triangles.resize(static_cast<std::size_t>(running));
-  parallel_for(n_triangles, workers, [&](int w, index_t begin, index_t end) {
-    index_t* next = cursor[w].data();
+  // The (cell, triangle) pairs, grouped by cell on all cores.
+  CountingSort<index_t> by_cell(n_triangles, worker_count(n_triangles), d.gx * d.gy,
+                                [&](int, index_t begin, index_t end, index_t* count) {
+                                  index_t r[4];
+                                  for (index_t t = begin; t < end; ++t) {
+                                    cell_range(t, r);
+                                    for (index_t iy = r[2]; iy <= r[3]; ++iy)
+                                      for (index_t ix = r[0]; ix <= r[1]; ++ix)
+                                        ++count[iy * d.gx + ix];
+                                  }
+                                });
+  d.cell_triangles.resize(static_cast<std::size_t>(by_cell.total()));
+  by_cell.place([&](int, index_t begin, index_t end, index_t* next) {
     index_t r[4];
     for (index_t t = begin; t < end; ++t) {
       cell_range(t, r);
@@ -284,6 +268,7 @@ InsideTest::InsideTest(const MeshView& mesh) : impl_(new Impl) {
           d.cell_triangles[next[iy * d.gx + ix]++] = static_cast<std::uint32_t>(t);
     }
   });
+  d.cell_first = std::move(by_cell.starts());
 }
 
 int InsideTest::Impl::vertical_parity(const double* p) const {
@@ -411,26 +396,16 @@ std::vector<std::uint8_t> contains(const MeshView& mesh, const PointsView& point
     // also copies the points into that order): neighbouring queries then read
     // the same triangles, which turns most of the random memory accesses of
     // scattered points into cache hits, and each reads its point in sequence.
-    const index_t keys = test.locality_keys();
     const int workers = detail::worker_count(points.n, 1024);
-    std::vector<std::vector<index_t>> cursor(static_cast<std::size_t>(workers));
     std::vector<index_t> key(static_cast<std::size_t>(points.n));
-    detail::parallel_for(points.n, workers, [&](int w, index_t begin, index_t end) {
-      cursor[w].assign(static_cast<std::size_t>(keys), 0);
-      index_t* count = cursor[w].data();
-      for (index_t i = begin; i < end; ++i) ++count[key[i] = test.locality_key(points.row(i))];
-    });
-    index_t running = 0;
-    for (index_t k = 0; k < keys; ++k)
-      for (auto& c : cursor) {
-        const index_t here = c[k];
-        c[k] = running;
-        running += here;
-      }
+    detail::CountingSort<index_t> by_cell(points.n, workers, test.locality_keys(),
+                                          [&](int, index_t begin, index_t end, index_t* count) {
+                                            for (index_t i = begin; i < end; ++i)
+                                              ++count[key[i] = test.locality_key(points.row(i))];
+                                          });
     std::vector<index_t> order(static_cast<std::size_t>(points.n));
     std::vector<double> sorted(static_cast<std::size_t>(3 * points.n));
-    detail::parallel_for(points.n, workers, [&](int w, index_t begin, index_t end) {
-      index_t* next = cursor[w].data();
+    by_cell.place([&](int, index_t begin, index_t end, index_t* next) {
       for (index_t i = begin; i < end; ++i) {
         const index_t j = next[key[i]]++;
         order[j] = i;

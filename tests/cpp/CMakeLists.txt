@@ -29,4 +29,6 @@ add_executable(shapequery_tests
   test_union_distance.cpp
   test_dual_shape.cpp)
 target_link_libraries(shapequery_tests PRIVATE shapequery::shapequery Catch2::Catch2)
+# test_parallel.cpp tests the header-only helpers of cpp/src/detail (no CGAL there).
+target_include_directories(shapequery_tests PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
 catch_discover_tests(shapequery_tests)

@@ -1,9 +1,15 @@
-// Meshes large enough for the parallel paths (more than 2^17 faces).
+// The parallel helpers (detail/parallel.hpp) against serial oracles, and
+// meshes large enough for the parallel paths (more than 2^17 faces).
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
+#include <random>
+#include <tuple>
 #include <vector>
 
+#include "detail/parallel.hpp"
 #include "shapequery/angle_deficits.hpp"
 #include "shapequery/topology.hpp"
 #include "shapequery/vertex_normals.hpp"
@@ -65,4 +71,106 @@ TEST_CASE("large torus cut open: boundary loops and edge-connected components") 
   CHECK(t.genus == 0);
   const auto d = angle_deficits(torus.view());
   CHECK(std::abs(std::accumulate(d.begin(), d.end(), 0.0)) < 1e-8);
+}
+
+namespace {
+// Items with 0 to 3 keys each, skewed towards the low keys (so that some keys
+// have many items and many have none).
+std::vector<std::vector<index_t>> random_keys(index_t n_items, index_t n_keys, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<std::vector<index_t>> keys(static_cast<std::size_t>(n_items));
+  for (auto& k : keys) {
+    k.resize(rng() % 4);
+    for (auto& key : k) {
+      const double u = std::uniform_real_distribution<double>(0, 1)(rng);
+      key = std::min(n_keys - 1, static_cast<index_t>(u * u * static_cast<double>(n_keys)));
+    }
+  }
+  return keys;
+}
+
+struct Placed {
+  index_t key, item, which;  // the which-th key of the item
+  bool operator==(const Placed& o) const {
+    return std::tie(key, item, which) == std::tie(o.key, o.item, o.which);
+  }
+};
+
+// The oracle: every (key, item, which) in item order, stably sorted by key.
+std::vector<Placed> stable_sorted(const std::vector<std::vector<index_t>>& keys) {
+  std::vector<Placed> all;
+  for (std::size_t i = 0; i < keys.size(); ++i)
+    for (std::size_t j = 0; j < keys[i].size(); ++j)
+      all.push_back({keys[i][j], static_cast<index_t>(i), static_cast<index_t>(j)});
+  std::stable_sort(all.begin(), all.end(),
+                   [](const Placed& a, const Placed& b) { return a.key < b.key; });
+  return all;
+}
+
+template <class Count>
+std::vector<Placed> place_all(detail::CountingSort<Count>& sort,
+                              const std::vector<std::vector<index_t>>& keys) {
+  std::vector<Placed> out(static_cast<std::size_t>(sort.total()), Placed{-1, -1, -1});
+  sort.place([&](int, index_t begin, index_t end, Count* next) {
+    for (index_t i = begin; i < end; ++i)
+      for (std::size_t j = 0; j < keys[i].size(); ++j)
+        out[next[keys[i][j]]++] = {keys[i][j], i, static_cast<index_t>(j)};
+  });
+  return out;
+}
+
+template <class Count>
+void count_keys(const std::vector<std::vector<index_t>>& keys, index_t begin, index_t end,
+                Count* counts) {
+  for (index_t i = begin; i < end; ++i)
+    for (index_t key : keys[i]) ++counts[key];
+}
+
+template <class Count>
+void check_starts(detail::CountingSort<Count>& sort, const std::vector<Placed>& expected,
+                  index_t n_keys) {
+  const auto& starts = sort.starts();
+  REQUIRE(static_cast<index_t>(starts.size()) == n_keys + 1);
+  for (index_t k = 0; k <= n_keys; ++k) {
+    const auto before = std::lower_bound(expected.begin(), expected.end(), k,
+                                         [](const Placed& p, index_t key) { return p.key < key; });
+    REQUIRE(static_cast<std::size_t>(starts[k]) == static_cast<std::size_t>(before - expected.begin()));
+  }
+}
+}  // namespace
+
+TEST_CASE("CountingSort: the stable sort by key, for any worker count") {
+  std::uint64_t seed = 1;
+  // 200,000 keys: the prefix sum runs on several blocks of keys
+  for (const index_t n_keys : {index_t{1}, index_t{13}, index_t{5000}, index_t{200000}})
+    for (const index_t n_items : {index_t{0}, index_t{1}, index_t{2}, index_t{999}, index_t{60000}}) {
+      const auto keys = random_keys(n_items, n_keys, seed++);
+      const std::vector<Placed> expected = stable_sorted(keys);
+      for (const int workers : {1, 2, 3, 8}) {
+        CAPTURE(n_keys, n_items, workers);
+        detail::CountingSort<index_t> sort(
+            n_items, workers, n_keys,
+            [&](int, index_t begin, index_t end, index_t* counts) { count_keys(keys, begin, end, counts); });
+        REQUIRE(static_cast<std::size_t>(sort.total()) == expected.size());
+        check_starts(sort, expected, n_keys);
+        REQUIRE(place_all(sort, keys) == expected);
+      }
+    }
+}
+
+TEST_CASE("CountingSort: 32-bit counts made beforehand, as mass_properties hands them over") {
+  const index_t n_items = 50000, n_keys = 70000;
+  const auto keys = random_keys(n_items, n_keys, 99);
+  const std::vector<Placed> expected = stable_sorted(keys);
+  for (const int workers : {1, 2, 5}) {
+    CAPTURE(workers);
+    detail::WorkerCounts<std::uint32_t> counts(static_cast<std::size_t>(workers));
+    detail::parallel_for(n_items, workers, [&](int w, index_t begin, index_t end) {
+      counts[w].reset(new std::uint32_t[static_cast<std::size_t>(n_keys)]());
+      count_keys(keys, begin, end, counts[w].get());
+    });
+    detail::CountingSort<std::uint32_t> sort(n_items, n_keys, std::move(counts));
+    check_starts(sort, expected, n_keys);
+    REQUIRE(place_all(sort, keys) == expected);
+  }
 }

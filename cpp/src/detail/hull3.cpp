@@ -6,7 +6,6 @@
 
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_rational.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 #include <CGAL/convex_hull_3.h>
 #include <CGAL/spatial_sort.h>
@@ -21,6 +20,7 @@
 #include <utility>
 
 #include "detail/disjoint_sets.hpp"
+#include "detail/kernel.hpp"
 #include "detail/parallel.hpp"
 #include "shapequery/error.hpp"
 
@@ -28,7 +28,7 @@ namespace shapequery::detail {
 
 namespace {
 
-using K = CGAL::Epick;
+using K = Kernel;
 using Point = K::Point_3;
 
 Point point(const PointsView& p, index_t i) {

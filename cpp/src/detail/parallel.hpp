@@ -1,10 +1,12 @@
 // Fork-join over index ranges with std::thread: no pool, no global state.
 // Small inputs run inline; large ones split across the machine's cores.
+// Built on it: scatter-adds and a stable counting sort.
 #pragma once
 
 #include <algorithm>
 #include <cstdlib>
 #include <exception>
+#include <memory>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -93,6 +95,94 @@ template <class T, class Fn>
 void parallel_scatter(index_t n_items, std::vector<T>& result, Fn&& fn) {
   parallel_scatter(n_items, result, 1, std::forward<Fn>(fn), [](index_t, index_t) {});
 }
+
+/// One array of counts per worker, `n_keys` long each (see CountingSort).
+template <class Count>
+using WorkerCounts = std::vector<std::unique_ptr<Count[]>>;
+
+/// A stable counting sort by integer keys in [0, n_keys) of the items
+/// [0, n_items), on `workers` threads, each with the slice of the items that
+/// parallel_for gives it. An item may have any number of keys (a face has one
+/// per corner). Every worker counts its items' keys; a prefix sum in key
+/// order, and in worker order within a key, turns the counts into each
+/// worker's write positions; then every worker places its items, visiting
+/// their keys in the order it counted them. So the items of a key keep their
+/// order and the result does not depend on the worker count.
+template <class Count>
+class CountingSort {
+ public:
+  /// count(worker, begin, end, Count* counts) adds 1 to counts[key] for
+  /// every key of the items [begin, end); `counts` is zeroed and n_keys long.
+  template <class CountFn>
+  CountingSort(index_t n_items, int workers, index_t n_keys, CountFn&& count)
+      : n_items_(n_items),
+        n_keys_(n_keys),
+        // parallel_for runs fewer than 2 items on worker 0 alone
+        next_(static_cast<std::size_t>(n_items < 2 ? 1 : std::max(workers, 1))) {
+    parallel_for(n_items, workers_(), [&](int w, index_t begin, index_t end) {
+      next_[w].reset(new Count[static_cast<std::size_t>(n_keys)]());
+      count(w, begin, end, next_[w].get());
+    });
+    sum_counts();
+  }
+
+  /// The same from counts made elsewhere: one array per worker, of the
+  /// slices parallel_for(n_items, counts.size(), ...) gives.
+  CountingSort(index_t n_items, index_t n_keys, WorkerCounts<Count> counts)
+      : n_items_(n_items), n_keys_(n_keys), next_(std::move(counts)) {
+    sum_counts();
+  }
+
+  /// n_keys + 1 values: the items of key k go to [starts()[k], starts()[k + 1]).
+  std::vector<Count>& starts() { return starts_; }
+  /// How many keys the items have in all.
+  Count total() const { return starts_.back(); }
+
+  /// place(worker, begin, end, Count* next) puts every key of the items
+  /// [begin, end), in the order count saw them, at position next[key]++.
+  /// Call it once.
+  template <class PlaceFn>
+  void place(PlaceFn&& fn) {
+    parallel_for(n_items_, workers_(), [&](int w, index_t begin, index_t end) {
+      fn(w, begin, end, next_[w].get());
+    });
+    next_.clear();
+  }
+
+ private:
+  int workers_() const { return static_cast<int>(next_.size()); }
+
+  // Exclusive prefix sums over (key, worker), in parallel over blocks of keys.
+  void sum_counts() {
+    const int workers = workers_();
+    starts_.resize(static_cast<std::size_t>(n_keys_) + 1);
+    const int key_workers = worker_count(n_keys_, index_t{1} << 15);
+    std::vector<index_t> block_total(static_cast<std::size_t>(key_workers) + 1, 0);
+    parallel_for(n_keys_, key_workers, [&](int b, index_t begin, index_t end) {
+      index_t total = 0;
+      for (index_t k = begin; k < end; ++k)
+        for (int w = 0; w < workers; ++w) total += next_[w][k];
+      block_total[b + 1] = total;
+    });
+    for (int b = 0; b < key_workers; ++b) block_total[b + 1] += block_total[b];
+    parallel_for(n_keys_, key_workers, [&](int b, index_t begin, index_t end) {
+      auto running = static_cast<Count>(block_total[b]);
+      for (index_t k = begin; k < end; ++k) {
+        starts_[k] = running;
+        for (int w = 0; w < workers; ++w) {
+          const Count here = next_[w][k];
+          next_[w][k] = running;
+          running += here;
+        }
+      }
+    });
+    starts_[n_keys_] = static_cast<Count>(block_total[key_workers]);
+  }
+
+  index_t n_items_, n_keys_;
+  WorkerCounts<Count> next_;  // per worker: its counts, then where it writes next
+  std::vector<Count> starts_;
+};
 
 /// Hints the cache to fetch the rows (`width` doubles each) of `rows` that the
 /// corners of `face` index: mesh faces gather their corners from all over the

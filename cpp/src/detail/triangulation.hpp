@@ -5,7 +5,6 @@
 // triangulations: they compile slowly.
 #pragma once
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_data_structure_2.h>
 #include <CGAL/Triangulation_data_structure_3.h>
@@ -22,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "detail/kernel.hpp"
 #include "detail/parallel.hpp"
 #include "detail/vertex_groups.hpp"
 #include "shapequery/delaunay.hpp"
@@ -30,9 +30,8 @@
 
 namespace shapequery::detail {
 
-/// Epick: exact predicates (filtered), double constructions; the
-/// triangulations construct nothing, so their combinatorics are exact.
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+// Kernel (detail/kernel.hpp): the triangulations construct nothing, so
+// their combinatorics are exact.
 
 #ifdef CGAL_LINKED_WITH_TBB
 using ParallelTag = CGAL::Parallel_tag;

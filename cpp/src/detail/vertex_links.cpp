@@ -32,36 +32,22 @@ struct VertexCorners {
 
 template <class S>
 VertexCorners<S> group_corners(const MeshView& mesh, bool with_faces) {
-  const index_t n = mesh.n_vertices;
-  const int workers = worker_count(mesh.n_faces);
-  std::vector<std::vector<index_t>> cursor(static_cast<std::size_t>(workers));
-  parallel_for(mesh.n_faces, workers, [&](int w, index_t begin, index_t end) {
-    cursor[w].assign(static_cast<std::size_t>(n), 0);
-    index_t* count = cursor[w].data();
-    visit_faces(mesh, begin, end, [&](index_t, index_t, const index_t* face, auto size) {
-      const index_t k = size;
-      for (index_t i = 0; i < k; ++i) ++count[face[i]];
-    });
-  });
+  CountingSort<index_t> by_vertex(
+      mesh.n_faces, worker_count(mesh.n_faces), mesh.n_vertices,
+      [&](int, index_t begin, index_t end, index_t* count) {
+        visit_faces(mesh, begin, end, [&](index_t, index_t, const index_t* face, auto size) {
+          const index_t k = size;
+          for (index_t i = 0; i < k; ++i) ++count[face[i]];
+        });
+      });
   VertexCorners<S> grouped;
-  grouped.first.resize(static_cast<std::size_t>(n) + 1);
-  index_t running = 0;
-  for (index_t v = 0; v < n; ++v) {
-    grouped.first[v] = running;
-    for (auto& c : cursor) {
-      const index_t here = c[v];
-      c[v] = running;
-      running += here;
-    }
-  }
-  grouped.first[n] = running;
-  grouped.slots.reset(new S[static_cast<std::size_t>(running)]);
-  if (with_faces) grouped.faces.reset(new index_t[static_cast<std::size_t>(running)]);
+  const auto n_corners = static_cast<std::size_t>(by_vertex.total());
+  grouped.slots.reset(new S[n_corners]);
+  if (with_faces) grouped.faces.reset(new index_t[n_corners]);
   S* out = grouped.slots.get();
   index_t* faces_out = grouped.faces.get();
   using T = decltype(S::prev);
-  parallel_for(mesh.n_faces, workers, [&](int w, index_t begin, index_t end) {
-    index_t* slot = cursor[w].data();
+  by_vertex.place([&](int, index_t begin, index_t end, index_t* slot) {
     visit_faces(mesh, begin, end, [&](index_t f, index_t, const index_t* face, auto size) {
       const index_t k = size;
       for (index_t i = 0; i < k; ++i) {
@@ -72,6 +58,7 @@ VertexCorners<S> group_corners(const MeshView& mesh, bool with_faces) {
       }
     });
   });
+  grouped.first = std::move(by_vertex.starts());
   return grouped;
 }
 
