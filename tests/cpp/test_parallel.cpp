@@ -4,6 +4,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <string>
 #include <numeric>
 #include <random>
 #include <tuple>
@@ -137,6 +139,28 @@ void check_starts(detail::CountingSort<Count>& sort, const std::vector<Placed>& 
     REQUIRE(static_cast<std::size_t>(starts[k]) == static_cast<std::size_t>(before - expected.begin()));
   }
 }
+// Sets SHAPEQUERY_NUM_THREADS (the core count worker_count assumes) for its
+// lifetime: on a machine of few cores, more blocks of keys for the prefix sums.
+class AssumedCores {
+ public:
+  explicit AssumedCores(const char* cores) {
+    if (const char* old = std::getenv("SHAPEQUERY_NUM_THREADS")) old_ = old, had_ = true;
+    set(cores);
+  }
+  ~AssumedCores() { had_ ? set(old_.c_str()) : set(""); }
+
+ private:
+  static void set(const char* value) {
+#ifdef _WIN32
+    _putenv_s("SHAPEQUERY_NUM_THREADS", value);
+#else
+    if (*value) setenv("SHAPEQUERY_NUM_THREADS", value, 1);
+    else unsetenv("SHAPEQUERY_NUM_THREADS");
+#endif
+  }
+  std::string old_;
+  bool had_ = false;
+};
 }  // namespace
 
 TEST_CASE("CountingSort: the stable sort by key, for any worker count") {
@@ -146,31 +170,36 @@ TEST_CASE("CountingSort: the stable sort by key, for any worker count") {
     for (const index_t n_items : {index_t{0}, index_t{1}, index_t{2}, index_t{999}, index_t{60000}}) {
       const auto keys = random_keys(n_items, n_keys, seed++);
       const std::vector<Placed> expected = stable_sorted(keys);
-      for (const int workers : {1, 2, 3, 8}) {
-        CAPTURE(n_keys, n_items, workers);
-        detail::CountingSort<index_t> sort(
-            n_items, workers, n_keys,
-            [&](int, index_t begin, index_t end, index_t* counts) { count_keys(keys, begin, end, counts); });
-        REQUIRE(static_cast<std::size_t>(sort.total()) == expected.size());
-        check_starts(sort, expected, n_keys);
-        REQUIRE(place_all(sort, keys) == expected);
-      }
+      for (const char* cores : {"1", "8"})  // prefix sums in one pass, or in blocks
+        for (const int workers : {1, 2, 3, 8}) {
+          CAPTURE(n_keys, n_items, cores, workers);
+          const AssumedCores assumed(cores);
+          detail::CountingSort<index_t> sort(n_items, workers, n_keys,
+                                             [&](int, index_t begin, index_t end, index_t* counts) {
+                                               count_keys(keys, begin, end, counts);
+                                             });
+          REQUIRE(static_cast<std::size_t>(sort.total()) == expected.size());
+          check_starts(sort, expected, n_keys);
+          REQUIRE(place_all(sort, keys) == expected);
+        }
     }
 }
 
 TEST_CASE("CountingSort: 32-bit counts made beforehand, as mass_properties hands them over") {
-  const index_t n_items = 50000, n_keys = 70000;
+  const index_t n_items = 50000, n_keys = 200000;
   const auto keys = random_keys(n_items, n_keys, 99);
   const std::vector<Placed> expected = stable_sorted(keys);
-  for (const int workers : {1, 2, 5}) {
-    CAPTURE(workers);
-    detail::WorkerCounts<std::uint32_t> counts(static_cast<std::size_t>(workers));
-    detail::parallel_for(n_items, workers, [&](int w, index_t begin, index_t end) {
-      counts[w].reset(new std::uint32_t[static_cast<std::size_t>(n_keys)]());
-      count_keys(keys, begin, end, counts[w].get());
-    });
-    detail::CountingSort<std::uint32_t> sort(n_items, n_keys, std::move(counts));
-    check_starts(sort, expected, n_keys);
-    REQUIRE(place_all(sort, keys) == expected);
-  }
+  for (const char* cores : {"1", "8"})  // prefix sums in one pass, or in blocks
+    for (const int workers : {1, 2, 5}) {
+      CAPTURE(cores, workers);
+      const AssumedCores assumed(cores);
+      detail::WorkerCounts<std::uint32_t> counts(static_cast<std::size_t>(workers));
+      detail::parallel_for(n_items, workers, [&](int w, index_t begin, index_t end) {
+        counts[w].reset(new std::uint32_t[static_cast<std::size_t>(n_keys)]());
+        count_keys(keys, begin, end, counts[w].get());
+      });
+      detail::CountingSort<std::uint32_t> sort(n_items, n_keys, std::move(counts));
+      check_starts(sort, expected, n_keys);
+      REQUIRE(place_all(sort, keys) == expected);
+    }
 }

@@ -119,7 +119,7 @@ class CountingSort {
         n_keys_(n_keys),
         // parallel_for runs fewer than 2 items on worker 0 alone
         next_(static_cast<std::size_t>(n_items < 2 ? 1 : std::max(workers, 1))) {
-    parallel_for(n_items, workers_(), [&](int w, index_t begin, index_t end) {
+    parallel_for(n_items, n_workers(), [&](int w, index_t begin, index_t end) {
       next_[w].reset(new Count[static_cast<std::size_t>(n_keys)]());
       count(w, begin, end, next_[w].get());
     });
@@ -143,29 +143,34 @@ class CountingSort {
   /// Call it once.
   template <class PlaceFn>
   void place(PlaceFn&& fn) {
-    parallel_for(n_items_, workers_(), [&](int w, index_t begin, index_t end) {
+    parallel_for(n_items_, n_workers(), [&](int w, index_t begin, index_t end) {
       fn(w, begin, end, next_[w].get());
     });
     next_.clear();
   }
 
  private:
-  int workers_() const { return static_cast<int>(next_.size()); }
+  int n_workers() const { return static_cast<int>(next_.size()); }
 
-  // Exclusive prefix sums over (key, worker), in parallel over blocks of keys.
+  // Exclusive prefix sums over (key, worker). In parallel they take two
+  // passes over the counts (each block's total, then the sums): that beats
+  // one serial pass only with 3 or more cores.
   void sum_counts() {
-    const int workers = workers_();
+    const int workers = n_workers();
     starts_.resize(static_cast<std::size_t>(n_keys_) + 1);
-    const int key_workers = worker_count(n_keys_, index_t{1} << 15);
-    std::vector<index_t> block_total(static_cast<std::size_t>(key_workers) + 1, 0);
-    parallel_for(n_keys_, key_workers, [&](int b, index_t begin, index_t end) {
-      index_t total = 0;
-      for (index_t k = begin; k < end; ++k)
-        for (int w = 0; w < workers; ++w) total += next_[w][k];
-      block_total[b + 1] = total;
-    });
-    for (int b = 0; b < key_workers; ++b) block_total[b + 1] += block_total[b];
-    parallel_for(n_keys_, key_workers, [&](int b, index_t begin, index_t end) {
+    int blocks = worker_count(n_keys_, index_t{1} << 15);
+    if (blocks < 3) blocks = 1;
+    std::vector<index_t> block_total(static_cast<std::size_t>(blocks) + 1, 0);
+    if (blocks > 1) {
+      parallel_for(n_keys_, blocks, [&](int b, index_t begin, index_t end) {
+        index_t total = 0;
+        for (index_t k = begin; k < end; ++k)
+          for (int w = 0; w < workers; ++w) total += next_[w][k];
+        block_total[b + 1] = total;
+      });
+      for (int b = 0; b < blocks; ++b) block_total[b + 1] += block_total[b];
+    }
+    parallel_for(n_keys_, blocks, [&](int b, index_t begin, index_t end) {
       auto running = static_cast<Count>(block_total[b]);
       for (index_t k = begin; k < end; ++k) {
         starts_[k] = running;
@@ -175,8 +180,8 @@ class CountingSort {
           running += here;
         }
       }
+      if (end == n_keys_) starts_[n_keys_] = running;  // the last block: the total
     });
-    starts_[n_keys_] = static_cast<Count>(block_total[key_workers]);
   }
 
   index_t n_items_, n_keys_;

@@ -49,7 +49,8 @@ inline double evaluate(const Polynomial& a, double x) {
   return r;
 }
 
-// Up to 9 numbers.
+// Up to 10 numbers: the real roots of a polynomial of degree <= 8 and the two
+// ends of their interval.
 struct RealRoots {
   std::array<double, 10> x{};
   int n = 0;
