@@ -33,4 +33,6 @@ target_link_libraries(shapequery_tests PRIVATE shapequery::shapequery Catch2::Ca
 target_precompile_headers(shapequery_tests PRIVATE <catch2/catch.hpp>)
 # main.cpp defines CATCH_CONFIG_MAIN before its include, so it compiles without the PCH.
 set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+# test_parallel.cpp tests the header-only helpers of cpp/src/detail (no CGAL there).
+target_include_directories(shapequery_tests PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
 catch_discover_tests(shapequery_tests)
