@@ -90,6 +90,15 @@ def collection(tmp_path_factory, mesh_folder, mesh_names, bad_files) -> Path:
     return folder
 
 
+def worker_pid(client: Client, address: str) -> int | None:
+    """The pid of the worker process at ``address``, from its nanny in this process: no
+    message to the worker, which may be dying (a message to a dead worker waits 30 s)."""
+    for nanny in client.cluster.workers.values():
+        if nanny.worker_address == address:
+            return int(nanny.pid) if nanny.pid else None
+    return None
+
+
 @pytest.fixture(scope="module")
 def client():
     """A LocalCluster of 2 worker processes, shared by this file's tests."""
@@ -268,7 +277,8 @@ def test_a_killed_worker_loses_and_doubles_no_row(tmp_path, mesh_folder, client)
                                    if keys and client.processing()[w]]):
                 assert time.monotonic() < deadline, "no worker holds a result and runs a file"
                 time.sleep(0.01)  # rows are not read meanwhile: results wait on the workers
-            pid = client.run(os.getpid, workers=[victims[0]])[victims[0]]
+            pid = worker_pid(client, victims[0])
+            assert pid is not None
             os.kill(pid, signal.SIGKILL)
             killed = pid
     assert killed is not None
@@ -295,11 +305,8 @@ def test_a_file_whose_worker_dies_twice_is_a_failed_row(tmp_path, mesh_folder, c
             for worker, keys in client.processing().items():
                 if not keys:
                     continue
-                try:
-                    pid = client.run(os.getpid, workers=[worker])[worker]
-                except Exception:  # the worker went away meanwhile
-                    continue
-                if pid not in killed:
+                pid = worker_pid(client, worker)
+                if pid is not None and pid not in killed:
                     os.kill(pid, signal.SIGKILL)
                     killed.append(pid)
             time.sleep(0.02)
