@@ -31,7 +31,7 @@ import numpy as np
 from _samples import torus_samples  # benchmarks/ is on sys.path when run as a script
 
 REPO = Path(__file__).resolve().parent.parent
-DATA = REPO.parent / "shared" / "data" / "meshes"
+DATA = Path(os.environ.get("SHAPEQUERY_TEST_DATA", REPO.parent / "shared" / "data" / "meshes"))
 
 
 def best_of(fn: Callable[[], Any], repeat: int) -> tuple[float, Any]:
@@ -53,6 +53,19 @@ def mesh_samples(mesh: Any, n: int, seed: int = 2, noise: float = 1e-4) -> np.nd
     v = np.asarray(mesh.vertices)
     diag = np.linalg.norm(v.max(0) - v.min(0))
     return p + np.random.default_rng(seed).normal(scale=noise * diag, size=p.shape)
+
+
+def zero_area_faces(mesh: Any, diagonal: float) -> int:
+    """Faces of vector area below 1e-12 of the squared diagonal (the issue's measure)."""
+    v = np.asarray(mesh.vertices)
+    offsets, indices = np.asarray(mesh.offsets), np.asarray(mesh.indices)
+    face = np.repeat(np.arange(len(offsets) - 1), np.diff(offsets))
+    after = np.arange(len(indices)) + 1
+    wrap = after == offsets[1:][face]
+    after[wrap] = offsets[:-1][face[wrap]]
+    vector_area = np.zeros((len(offsets) - 1, 3))
+    np.add.at(vector_area, face, np.cross(v[indices], v[indices[after]]))
+    return int(np.sum(0.5 * np.linalg.norm(vector_area, axis=1) < 1e-12 * diagonal**2))
 
 
 def loadavg() -> str:
@@ -78,7 +91,18 @@ def run(sq: Any, name: str, samples: np.ndarray, mesh: Any, threads: int | None,
         lambda: sq.label_poles(samples, poles, threads=threads), repeat)
     row["power_crust"], pc = best_of(
         lambda: sq.power_crust(samples, poles=poles, threads=threads), repeat)
-    t = sq.topology(pc.mesh)
+    row["power_crust_unmerged"], raw = best_of(
+        lambda: sq.power_crust(samples, poles=poles, threads=threads, merge_degenerate=False),
+        repeat)
+    diagonal = float(np.linalg.norm(samples.max(0) - samples.min(0)))
+    t, t_raw = sq.topology(pc.mesh), sq.topology(raw.mesh)
+    row.update(crust_faces_unmerged=raw.mesh.n_faces, crust_vertices=len(pc.mesh.vertices),
+               crust_vertices_unmerged=len(raw.mesh.vertices),
+               zero_area_faces=zero_area_faces(pc.mesh, diagonal),
+               zero_area_faces_unmerged=zero_area_faces(raw.mesh, diagonal),
+               genus_unmerged=t_raw.genus, closed_unmerged=bool(t_raw.is_closed),
+               area=float(sq.mass_properties(pc.mesh).area),
+               area_unmerged=float(sq.mass_properties(raw.mesh).area))
     row.update(crust_faces=pc.mesh.n_faces, closed=bool(t.is_closed), genus=t.genus,
                n_unlabeled=labels.n_unlabeled, power_shape_chi=pc.power_shape.euler_characteristic)
     if mesh is not None:
@@ -120,11 +144,17 @@ def main(argv: list[str] | None = None) -> int:
             floor = row["regular_triangulation"]
             print(f"\n{name}, n = {n}: {row['n_poles']} poles (load {row['load']})")
             for stage in ("poles", "regular_triangulation", "power_diagram", "label_poles",
-                          "power_crust"):
+                          "power_crust", "power_crust_unmerged"):
                 print(f"  {stage:22s} {row[stage]:9.3f} s   {row[stage] / floor:6.2f}x floor")
             extra = (f"  crust: {row['crust_faces']} faces, closed {row['closed']}, genus "
                      f"{row['genus']}; unlabeled {row['n_unlabeled']}; power shape chi "
                      f"{row['power_shape_chi']}")
+            extra += (f"\n  merge_degenerate: faces {row['crust_faces_unmerged']} -> "
+                      f"{row['crust_faces']}, vertices {row['crust_vertices_unmerged']} -> "
+                      f"{row['crust_vertices']}, zero-area faces {row['zero_area_faces_unmerged']}"
+                      f" -> {row['zero_area_faces']}, area {row['area_unmerged']:.6f} -> "
+                      f"{row['area']:.6f}; unmerged closed {row['closed_unmerged']}, genus "
+                      f"{row['genus_unmerged']}")
             if "label_agreement" in row:
                 extra += f"; labels = point-in-mesh on {row['label_agreement']:.4f}"
             print(extra)

@@ -10,7 +10,7 @@ void bind_power_crust(py::module_& m) {
          const CArray<std::int64_t>& sample_poles,
          const std::optional<CArray<std::uint8_t>>& from_box,
          const std::optional<CArray<std::int8_t>>& labels, int threads, double deep_intersection,
-         double box_margin, bool crust) {
+         double box_margin, bool crust, bool merge_degenerate) {
         const PointsView s = as_points_view(samples, "samples");
         const PointsView c = as_points_view(centers, "centers");
         PolesView poles;
@@ -27,6 +27,7 @@ void bind_power_crust(py::module_& m) {
         options.deep_intersection = deep_intersection;
         options.box_margin = box_margin;
         options.crust = crust;
+        options.merge_degenerate = merge_degenerate;
         if (!labels) return without_gil([&] { return power_crust(s, poles, options); });
         const LabelsView fixed = vector_of(*labels, c.n, "labels", "pole");
         return without_gil([&] { return power_crust(s, poles, fixed, options); });
@@ -34,7 +35,7 @@ void bind_power_crust(py::module_& m) {
       py::arg("samples").noconvert(), py::arg("centers").noconvert(), py::arg("radii").noconvert(),
       py::arg("sample_poles").noconvert(), py::arg("from_box").noconvert().none(true),
       py::arg("labels").noconvert().none(true), py::arg("threads"), py::arg("deep_intersection"),
-      py::arg("box_margin"), py::arg("crust"));
+      py::arg("box_margin"), py::arg("crust"), py::arg("merge_degenerate"));
 }
 
 }  // namespace shapequery::bindings

@@ -9,9 +9,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <queue>
 #include <sstream>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -65,6 +67,21 @@ void check_input(const PointsView& samples, const PolesView& poles, const Labels
                        number(options.deep_intersection));
   if (!(options.box_margin >= 0) || !std::isfinite(options.box_margin))
     throw InvalidInput("box_margin must be finite and >= 0, got " + number(options.box_margin));
+}
+
+/// The samples' bounding box (n >= 1).
+void bounding_box(const PointsView& samples, double lo[3], double hi[3]) {
+  for (int c = 0; c < 3; ++c) lo[c] = hi[c] = samples.row(0)[c];
+  for (index_t s = 1; s < samples.n; ++s)
+    for (int c = 0; c < 3; ++c) {
+      lo[c] = std::min(lo[c], samples.row(s)[c]);
+      hi[c] = std::max(hi[c], samples.row(s)[c]);
+    }
+}
+
+double diagonal(const double lo[3], const double hi[3]) {
+  return std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                   (hi[2] - lo[2]) * (hi[2] - lo[2]));
 }
 
 /// CGAL's cell circulator about edge (c, i, j) turns counter-clockwise about
@@ -144,6 +161,135 @@ void propagate(const Graph& same, const Graph& opposite, const std::vector<char>
     for (index_t e = opposite.offsets[p]; e < opposite.offsets[p + 1]; ++e)
       offer(opposite.targets[e], !inner, value * opposite.weights[e]);
   }
+}
+
+/// `loop` rotated to start at its smallest vertex, reversed first if asked.
+void canonical_loop(const index_t* first, std::size_t count, bool reverse,
+                    std::vector<index_t>& out) {
+  out.assign(first, first + count);
+  if (reverse) std::reverse(out.begin(), out.end());
+  std::rotate(out.begin(), std::min_element(out.begin(), out.end()), out.end());
+}
+
+std::uint64_t loop_hash(const std::vector<index_t>& loop) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a over the indices
+  for (const index_t v : loop) h = (h ^ static_cast<std::uint64_t>(v)) * 1099511628211ull;
+  return h;
+}
+
+/// Merges the crust vertices joined by an edge no longer than `tol` (union-find
+/// along the faces' edges, each class kept at its smallest index's position),
+/// removes the repeats this leaves in a face and splits a face that then passes
+/// a vertex twice into its loops; loops of fewer than three vertices (the
+/// faces dual to a degenerate power vertex or edge) are dropped, and so are two
+/// loops over the same vertices in opposite orders (a pocket flattened to no
+/// volume, which would leave their edges in four faces).
+void merge_coincident_vertices(PowerCrust& out, double tol) {
+  const index_t nv = out.vertices.rows;
+  const auto n_faces = static_cast<index_t>(out.face_offsets.size()) - 1;
+  std::vector<index_t> parent(static_cast<std::size_t>(nv));
+  for (index_t v = 0; v < nv; ++v) parent[v] = v;
+  std::vector<char> merged(static_cast<std::size_t>(nv), 0);
+  const auto find = [&](index_t v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  const double tol2 = tol * tol;
+  for (index_t f = 0; f < n_faces; ++f) {
+    const index_t b = out.face_offsets[f], e = out.face_offsets[f + 1];
+    for (index_t q = b; q < e; ++q) {
+      const index_t u = out.face_indices[q], v = out.face_indices[q + 1 < e ? q + 1 : b];
+      const double* x = out.vertices.row(u);
+      const double* y = out.vertices.row(v);
+      double d2 = 0;
+      for (int c = 0; c < 3; ++c) d2 += (x[c] - y[c]) * (x[c] - y[c]);
+      if (!(d2 <= tol2)) continue;
+      const index_t ru = find(u), rv = find(v);
+      if (ru != rv) parent[std::max(ru, rv)] = std::min(ru, rv);
+      merged[std::min(ru, rv)] = 1;
+    }
+  }
+  // The faces over the classes' representatives, split into simple loops.
+  std::vector<index_t> offsets{0}, indices, loop, source;  // source: the loop's face
+  std::vector<index_t> on_loop(static_cast<std::size_t>(nv), -1);  // position in loop
+  const auto emit = [&](const index_t* first, std::size_t count, index_t f) {
+    if (count < 3) return;
+    indices.insert(indices.end(), first, first + count);
+    offsets.push_back(static_cast<index_t>(indices.size()));
+    source.push_back(f);
+  };
+  for (index_t f = 0; f < n_faces; ++f) {
+    const index_t b = out.face_offsets[f], e = out.face_offsets[f + 1];
+    // Walk the face; a vertex met again closes the loop since its first
+    // visit, which leaves the walk (a face seen as a chain of simple loops).
+    loop.clear();
+    for (index_t q = b; q < e; ++q) {
+      const index_t v = find(out.face_indices[q]);
+      if (on_loop[v] < 0) {
+        on_loop[v] = static_cast<index_t>(loop.size());
+        loop.push_back(v);
+        continue;
+      }
+      const auto at = static_cast<std::size_t>(on_loop[v]);
+      emit(loop.data() + at, loop.size() - at, f);
+      for (std::size_t i = at + 1; i < loop.size(); ++i) on_loop[loop[i]] = -1;
+      loop.resize(at + 1);
+    }
+    emit(loop.data(), loop.size(), f);
+    for (const index_t v : loop) on_loop[v] = -1;
+  }
+  // Opposite pairs: only loops through a merged vertex can form one (the crust
+  // before the merge is a closed manifold).
+  const auto n_loops = static_cast<index_t>(source.size());
+  std::vector<char> keep(static_cast<std::size_t>(n_loops), 1);
+  std::unordered_multimap<std::uint64_t, index_t> open_loops;
+  std::vector<index_t> key, other;
+  for (index_t l = 0; l < n_loops; ++l) {
+    const index_t* first = indices.data() + offsets[l];
+    const auto count = static_cast<std::size_t>(offsets[l + 1] - offsets[l]);
+    if (std::none_of(first, first + count, [&](index_t v) { return merged[v] != 0; })) continue;
+    canonical_loop(first, count, true, key);
+    bool paired = false;
+    const auto range = open_loops.equal_range(loop_hash(key));
+    for (auto it = range.first; it != range.second; ++it) {
+      const index_t g = it->second;
+      canonical_loop(indices.data() + offsets[g],
+                     static_cast<std::size_t>(offsets[g + 1] - offsets[g]), false, other);
+      if (other != key) continue;
+      keep[l] = keep[g] = 0;
+      open_loops.erase(it);
+      paired = true;
+      break;
+    }
+    if (paired) continue;
+    canonical_loop(first, count, false, key);
+    open_loops.emplace(loop_hash(key), l);
+  }
+  // The kept loops over the vertices they use, numbered in index order.
+  std::vector<index_t> renumber(static_cast<std::size_t>(nv), -1);
+  for (index_t l = 0; l < n_loops; ++l)
+    if (keep[l])
+      for (index_t q = offsets[l]; q < offsets[l + 1]; ++q) renumber[indices[q]] = 0;
+  Matrix<double, 3> vertices;
+  for (index_t v = 0; v < nv; ++v)
+    if (renumber[v] == 0) {
+      renumber[v] = vertices.rows;
+      const double* x = out.vertices.row(v);
+      vertices.push_row({x[0], x[1], x[2]});
+    }
+  std::vector<index_t> face_offsets{0}, face_indices;
+  Matrix<index_t, 2> face_poles;
+  for (index_t l = 0; l < n_loops; ++l) {
+    if (!keep[l]) continue;
+    for (index_t q = offsets[l]; q < offsets[l + 1]; ++q)
+      face_indices.push_back(renumber[indices[q]]);
+    face_offsets.push_back(static_cast<index_t>(face_indices.size()));
+    face_poles.push_row({out.face_poles(source[l], 0), out.face_poles(source[l], 1)});
+  }
+  out.vertices = std::move(vertices);
+  out.face_offsets = std::move(face_offsets);
+  out.face_indices = std::move(face_indices);
+  out.face_poles = std::move(face_poles);
 }
 
 /// Labels, crust and power shape on the regular triangulation `tr` of the
@@ -266,15 +412,8 @@ PowerCrust crust_of(Tr& tr, const PointsView& samples, const PolesView& poles,
     }
     // Seeds: box poles, and poles outside the samples' box enlarged by the margin.
     double lo[3], hi[3];
-    for (int c = 0; c < 3; ++c) lo[c] = hi[c] = samples.row(0)[c];
-    for (index_t s = 1; s < n; ++s)
-      for (int c = 0; c < 3; ++c) {
-        lo[c] = std::min(lo[c], samples.row(s)[c]);
-        hi[c] = std::max(hi[c], samples.row(s)[c]);
-      }
-    const double diag = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) +
-                                  (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                                  (hi[2] - lo[2]) * (hi[2] - lo[2]));
+    bounding_box(samples, lo, hi);
+    const double diag = diagonal(lo, hi);
     std::vector<char> seed(static_cast<std::size_t>(k), 0);
     for (index_t j = 0; j < k; ++j) {
       if (rep[j] != j) continue;
@@ -359,6 +498,11 @@ PowerCrust crust_of(Tr& tr, const PointsView& samples, const PolesView& poles,
     }
     out.face_offsets.push_back(static_cast<index_t>(out.face_indices.size()));
     out.face_poles.push_row({original[label[a] == 1 ? a : b], original[label[a] == 1 ? b : a]});
+  }
+  if (options.merge_degenerate) {
+    double lo[3], hi[3];
+    bounding_box(samples, lo, hi);
+    merge_coincident_vertices(out, kCrustMergeTolerance * diagonal(lo, hi));
   }
 
   // The power shape: simplices of the regular triangulation with inner vertices.

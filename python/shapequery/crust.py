@@ -81,7 +81,8 @@ class PowerCrust:
         over ``poles.centers``: a simplified medial axis homotopy equivalent to
         the solid the crust bounds (a solid torus: Euler characteristic 0).
     face_poles : (f, 2) int64
-        The inner and the outer pole every face separates.
+        The inner and the outer pole every face separates (the loops of a face
+        split at a merged vertex share the row).
     n_unlabeled : int
     n_open_faces : int
         Inner-outer faces left out because they are unbounded (0 for a
@@ -167,7 +168,8 @@ def label_poles(
     p = points_array(points, "points")
     deep, margin = _check_options(deep_intersection, box_margin)
     pl = _poles_of(p, poles, threads)
-    d = _core.power_crust(p, *_canonical_poles(pl), None, thread_count(threads), deep, margin, False)
+    d = _core.power_crust(p, *_canonical_poles(pl), None, thread_count(threads), deep, margin,
+                          False, False)
     return PoleLabels(d.labels, d.confidence, int(d.n_unlabeled))
 
 
@@ -180,6 +182,7 @@ def power_crust(
     threads: int | None = None,
     deep_intersection: float = 0.0,
     box_margin: float = 0.05,
+    merge_degenerate: bool = True,
 ) -> PowerCrust:
     """The power crust of a surface sample: a closed polygon mesh, its poles' labels, the power shape.
 
@@ -200,6 +203,18 @@ def power_crust(
     deep_intersection, box_margin : float
         The propagation's parameters (see :func:`label_poles`); used only
         without ``mesh`` and ``normals``.
+    merge_degenerate : bool
+        Merge coincident crust vertices and drop the faces that collapse (on by
+        default). The polar balls of a sample all pass through it, so the
+        sample is a power vertex where many cells meet; the regular
+        triangulation splits it into cells whose power vertices coincide up to
+        rounding, which leaves faces of near-zero area and several vertices at
+        the sample. With the merge, crust vertices joined by an edge no longer
+        than ``1e-8`` of the samples' bounding-box diagonal are one vertex, a
+        face that then passes a vertex twice is split into its loops, and loops
+        of fewer than three vertices are dropped: the crust stays closed and
+        oriented, with the same genus and area. False: every inner-outer face
+        of the triangulation as it comes.
 
     Returns
     -------
@@ -218,6 +233,8 @@ def power_crust(
     """
     p = points_array(points, "points")
     deep, margin = _check_options(deep_intersection, box_margin)
+    if not isinstance(merge_degenerate, (bool, np.bool_)):
+        raise InvalidInputError(f"merge_degenerate must be a bool, got {merge_degenerate!r}")
     pl = _poles_of(p, poles, threads)
     labels: Int8Array | None = None
     confidence: Float64Array | None = None
@@ -225,7 +242,8 @@ def power_crust(
     if given is not None:
         labels = np.ascontiguousarray(given[0], dtype=np.int8)
         confidence = given[1]
-    d = _core.power_crust(p, *_canonical_poles(pl), labels, thread_count(threads), deep, margin, True)
+    d = _core.power_crust(p, *_canonical_poles(pl), labels, thread_count(threads), deep, margin,
+                          True, bool(merge_degenerate))
     k = d.power_shape
     shape = SimplicialComplex(np.asarray(pl.centers), k.vertices, k.edges, k.triangles,
                               k.tetrahedra)

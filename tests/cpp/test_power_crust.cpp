@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -194,4 +195,84 @@ TEST_CASE("power_crust: a hidden pole takes the label opposite its sample's othe
   CHECK(pc.n_unlabeled == 0);
   CHECK(pc.face_offsets.size() == 101);  // the hidden pole adds no face
   for (index_t v : pc.power_shape.vertices) CHECK(v != 101);
+}
+
+namespace {
+
+/// Crust figures from its arrays alone: closed and oriented (every directed
+/// edge once, its reverse once), V - E + F, the area (each face's vector area,
+/// the faces being planar), the shortest edge and the faces with a repeated vertex.
+struct CrustFigures {
+  bool closed_oriented = true;
+  index_t euler = 0, n_faces = 0, repeated = 0;
+  double area = 0, shortest_edge = INFINITY;
+};
+
+CrustFigures crust_figures(const PowerCrust& pc) {
+  CrustFigures out;
+  std::map<std::pair<index_t, index_t>, int> edges;
+  out.n_faces = static_cast<index_t>(pc.face_offsets.size()) - 1;
+  for (index_t f = 0; f < out.n_faces; ++f) {
+    const index_t b = pc.face_offsets[f], e = pc.face_offsets[f + 1];
+    double n[3] = {0, 0, 0};
+    std::vector<index_t> corners;
+    for (index_t k = b; k < e; ++k) {
+      const index_t u = pc.face_indices[k], v = pc.face_indices[k + 1 < e ? k + 1 : b];
+      ++edges[{u, v}];
+      corners.push_back(u);
+      const double* x = pc.vertices.row(u);
+      const double* y = pc.vertices.row(v);
+      n[0] += x[1] * y[2] - x[2] * y[1];
+      n[1] += x[2] * y[0] - x[0] * y[2];
+      n[2] += x[0] * y[1] - x[1] * y[0];
+      const double d[3] = {x[0] - y[0], x[1] - y[1], x[2] - y[2]};
+      out.shortest_edge = std::min(out.shortest_edge, std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
+    }
+    std::sort(corners.begin(), corners.end());
+    out.repeated += std::adjacent_find(corners.begin(), corners.end()) != corners.end();
+    out.area += 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  }
+  for (const auto& [edge, uses] : edges)
+    out.closed_oriented = out.closed_oriented && uses == 1 && edges.count({edge.second, edge.first}) == 1;
+  out.euler = pc.vertices.rows - static_cast<index_t>(edges.size() / 2) + out.n_faces;
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("power_crust: merge_degenerate merges the coincident power vertices") {
+  std::mt19937_64 g(8);
+  std::normal_distribution<double> z;
+  std::uniform_real_distribution<double> u(0, 1e-3);
+  const index_t n = 3000;
+  std::vector<double> s;
+  for (index_t i = 0; i < n; ++i) {
+    double x = z(g), y = z(g), w = z(g);
+    const double r = std::sqrt(x * x + y * y + w * w) / (1 + u(g));
+    s.insert(s.end(), {x / r, y / r, w / r});
+  }
+  const PointsView samples = points_view(s.data(), n);
+  const Poles p = poles(samples);
+  PowerCrustOptions o;
+  o.merge_degenerate = false;
+  const PowerCrust raw = power_crust(samples, view(p), o);
+  const PowerCrust merged = power_crust(samples, view(p));  // on by default
+  const CrustFigures a = crust_figures(raw), b = crust_figures(merged);
+  // The diagonal of the samples' box is at most 2 (1 + 1e-3) * sqrt(3).
+  const double tol = kCrustMergeTolerance * 2 * std::sqrt(3.0);
+  CHECK(a.shortest_edge < 1e-3 * tol);   // the degenerate cells are there
+  CHECK(b.shortest_edge > tol / 4);       // and merged (the box is at least half as wide)
+  CHECK(b.repeated == 0);
+  CHECK(b.n_faces < a.n_faces);
+  CHECK(merged.vertices.rows < raw.vertices.rows);
+  // Both closed, oriented spheres (V - E + F = 2) of the same area: merging moves
+  // vertices by rounding-sized amounts.
+  CHECK(a.closed_oriented);
+  CHECK(b.closed_oriented);
+  CHECK(a.euler == 2);
+  CHECK(b.euler == 2);
+  CHECK(b.area == Approx(a.area).epsilon(1e-9));
+  CHECK(a.area == Approx(4 * M_PI).epsilon(0.02));
+  CHECK(merged.face_poles.rows == b.n_faces);
+  CHECK(merged.labels == raw.labels);
 }

@@ -341,3 +341,90 @@ def test_labels_from_normals_give_the_same_crust_topology():
     assert t.is_closed and t.genus == 0
     assert np.array_equal(by_normals.confidence, sq.polar_balls(s, normals=normals,
                                                                poles=poles).confidence)
+
+
+# --------------------------------------------------------------------------------------
+# merge_degenerate: no coincident vertices, no zero-area faces
+
+
+def ellipsoid_samples(n: int, seed: int = 0) -> np.ndarray:
+    """Samples of the ellipsoid with semi-axes 1, 0.7, 0.4 (a radial map of the sphere's)."""
+    return sphere_samples(n, seed=seed, noise=1e-4) * np.array([1.0, 0.7, 0.4])
+
+
+def crust_degeneracies(mesh: sq.Mesh, diagonal: float) -> tuple[int, int, float]:
+    """Faces of area below 1e-12 diagonal**2 and vertices with another within 1e-8
+    diagonal (numpy and scipy's k-d tree, not shapequery), and the total area."""
+    from scipy.spatial import cKDTree
+
+    v = np.asarray(mesh.vertices)
+    offsets, indices = np.asarray(mesh.offsets), np.asarray(mesh.indices)
+    face = np.repeat(np.arange(len(offsets) - 1), np.diff(offsets))
+    after = np.arange(len(indices)) + 1
+    wrap = after == offsets[1:][face]
+    after[wrap] = offsets[:-1][face[wrap]]
+    # Vector area of each (planar) polygon: half the sum of x_i x x_{i+1}.
+    cross = np.cross(v[indices], v[indices[after]])
+    vector_area = np.zeros((len(offsets) - 1, 3))
+    np.add.at(vector_area, face, cross)
+    area = 0.5 * np.linalg.norm(vector_area, axis=1)
+    close = cKDTree(v).query_pairs(1e-8 * diagonal, output_type="ndarray")
+    return (int(np.sum(area < 1e-12 * diagonal**2)), len(np.unique(close)), float(area.sum()))
+
+
+def vendored_torus_samples() -> np.ndarray:
+    return np.asarray(sq.sample_surface(load_mesh("trimesh/torus.STL"), 8000, seed=4).points)
+
+
+def bunny_samples() -> np.ndarray:
+    mesh = load_mesh("libigl/bunny.off")
+    return mesh_samples(np.asarray(mesh.vertices), triangles_of(mesh), 8000, seed=6)
+
+
+@pytest.mark.parametrize(
+    ("samples", "genus"),
+    [(lambda: torus_samples(8000, seed=17), 1), (lambda: sphere_samples(5000, seed=18), 0),
+     (lambda: ellipsoid_samples(5000, seed=19), 0), (vendored_torus_samples, 1),
+     (bunny_samples, 0)],
+    ids=["torus", "sphere", "ellipsoid", "torus.STL", "bunny"],
+)
+def test_merge_degenerate_leaves_no_degenerate_faces(samples, genus):
+    s = samples()
+    diagonal = float(np.linalg.norm(s.max(axis=0) - s.min(axis=0)))
+    poles = sq.poles(s)
+    raw = sq.power_crust(s, poles=poles, merge_degenerate=False)
+    merged = sq.power_crust(s, poles=poles)
+    zero_raw, coincident_raw, area_raw = crust_degeneracies(raw.mesh, diagonal)
+    zero, coincident, area = crust_degeneracies(merged.mesh, diagonal)
+    print(f"faces {raw.mesh.n_faces} -> {merged.mesh.n_faces}, vertices "
+          f"{len(raw.mesh.vertices)} -> {len(merged.mesh.vertices)}; zero-area faces "
+          f"{zero_raw} -> {zero}, coincident vertices {coincident_raw} -> {coincident}")
+    # The old crust has them (the degenerate power vertices at the samples) ...
+    assert zero_raw > 0.02 * raw.mesh.n_faces and coincident_raw > 0.1 * len(raw.mesh.vertices)
+    # ... the merged one no coincident vertices, and zero-area faces only where a
+    # true power face is that small (a sliver with all corners apart: under 0.1 %,
+    # against 2-25 % before).
+    assert coincident == 0
+    assert zero < 1e-3 * merged.mesh.n_faces
+    assert merged.mesh.n_faces < raw.mesh.n_faces
+    for crust in (raw, merged):
+        t = sq.topology(crust.mesh)
+        assert crust.n_open_faces == 0 and crust.n_unlabeled == 0
+        assert t.is_closed and t.is_oriented and t.components == 1
+        assert t.genus == genus
+    # The same surface: the vertices merged are rounding copies of one point
+    # (spread below 1e-9 of the diagonal), so a face's area moves by at most that
+    # times its perimeter, and the faces dropped have at most two distinct
+    # corners (no area): below 1e-9 of the area, where the crust's own distance to
+    # the surface is ~1e-3.
+    assert area == pytest.approx(area_raw, rel=1e-9)
+    np.testing.assert_array_equal(merged.labels, raw.labels)
+    assert len(merged.face_poles) == merged.mesh.n_faces
+    assert np.all(merged.labels[merged.face_poles[:, 0]] == 1)
+    assert np.all(merged.labels[merged.face_poles[:, 1]] == -1)
+
+
+def test_merge_degenerate_must_be_a_bool():
+    s = sphere_samples(200)
+    with pytest.raises(sq.InvalidInputError, match="merge_degenerate must be a bool, got 'yes'"):
+        sq.power_crust(s, merge_degenerate="yes")  # type: ignore[arg-type]

@@ -29,7 +29,26 @@ struct PowerCrustOptions {
   double box_margin = 0.05;
   /// False: labels and confidence only (no crust, no power shape).
   bool crust = true;
+  /// Merge crust vertices that coincide (joined by a crust edge no longer than
+  /// kCrustMergeTolerance of the samples' bounding-box diagonal) and drop the
+  /// faces left with fewer than three vertices. The poles' balls through one
+  /// sample meet there in a power vertex of high degree, which the regular
+  /// triangulation splits into many cells with (up to rounding) the same
+  /// power vertex: without the merge the crust has near-zero-area faces and
+  /// several vertices at such a sample. The crust stays closed and oriented
+  /// with the same genus and (up to the tolerance) the same area. False: every
+  /// cell's power vertex and every inner-outer face, as the triangulation
+  /// gives them.
+  bool merge_degenerate = true;
 };
+
+/// Crust vertices joined by an edge no longer than this fraction of the
+/// samples' bounding-box diagonal are one vertex (PowerCrustOptions::
+/// merge_degenerate): above the rounding of the coincident power vertices
+/// (1e-17 to 1e-9 of the diagonal on 2e4 torus samples, the tail from nearly
+/// flat cells), and below all but about one in 10^5 true crust edges, whose
+/// merge moves a vertex by no more than this.
+inline constexpr double kCrustMergeTolerance = 1e-8;
 
 /// The labels, the crust and the power shape; pole indices are the caller's.
 struct PowerCrust {
@@ -42,12 +61,15 @@ struct PowerCrust {
   std::vector<double> confidence;
   index_t n_unlabeled = 0;
   /// The crust: its power vertices (weighted circumcentres of the regular
-  /// triangulation of the poles, each once) and its polygons in CSR form
-  /// (face_offsets: f + 1), counter-clockwise seen from the outer side.
+  /// triangulation of the poles, each once; coincident ones merged with
+  /// merge_degenerate) and its polygons in CSR form (face_offsets: f + 1),
+  /// counter-clockwise seen from the outer side.
   Matrix<double, 3> vertices;
   std::vector<index_t> face_offsets{0};
   std::vector<index_t> face_indices;
-  /// Per face: the inner and the outer pole it separates.
+  /// Per face: the inner and the outer pole it separates (with
+  /// merge_degenerate, a face pinched at a merged vertex is split into loops
+  /// that share the row).
   Matrix<index_t, 2> face_poles;
   /// Inner-outer faces left out because they are unbounded (the crust has a
   /// hole there); 0 for a well-sampled closed surface.
