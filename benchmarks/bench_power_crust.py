@@ -9,7 +9,8 @@ On noisy area-uniform samples of a torus and of a real mesh's surface (each size
 poles ``regular_triangulation`` (the floor: every labeling and crust needs it),
 ``power_diagram`` (the triangulation plus all its ridges, for reference),
 ``label_poles`` and ``power_crust`` (labels, crust and power shape from one
-triangulation, worked on in place). Prints the times, the ratios to the floor, the crust's topology and
+triangulation, worked on in place), and ``power_crust`` with ``merge_degenerate=False``
+(faces, vertices and zero-area faces of both). Prints the times, the ratios to the floor, the crust's topology and
 the label agreement with the point-in-mesh test (for the real mesh). No other
 library labels poles: powercrust (the C program) is measured end to end by
 ``bench_medial_axis.py``. See benchmarks/README.md.
