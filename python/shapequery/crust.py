@@ -66,9 +66,10 @@ class PowerCrust:
     Attributes
     ----------
     mesh : Mesh
-        The crust: polygons over power vertices (each vertex once), counter-
-        clockwise seen from outside (normals from inner to outer). Closed where
-        the labeling is complete.
+        The crust: polygons over power vertices (each vertex once; coincident
+        ones merged unless ``merge_degenerate=False``), counter-clockwise seen
+        from outside (normals from inner to outer). Closed where the labeling is
+        complete.
     poles : Poles
         The poles it used.
     labels : (m,) int8
