@@ -399,6 +399,13 @@ def test_merge_degenerate_leaves_no_degenerate_faces(samples, genus):
     print(f"faces {raw.mesh.n_faces} -> {merged.mesh.n_faces}, vertices "
           f"{len(raw.mesh.vertices)} -> {len(merged.mesh.vertices)}; zero-area faces "
           f"{zero_raw} -> {zero}, coincident vertices {coincident_raw} -> {coincident}")
+    # Unmerged, the crust is the old one: one face per inner-outer edge of the
+    # regular triangulation of the poles (the public query, enumerated here).
+    used = np.unique(poles.sample_poles)
+    cells = used[sq.regular_triangulation(poles.centers[used], poles.radii[used] ** 2).simplices]
+    six_edges = [[0, 1], [0, 2], [0, 3], [1, 2], [1, 3], [2, 3]]
+    pairs = np.unique(np.sort(cells[:, six_edges].reshape(-1, 2), axis=1), axis=0)
+    assert raw.mesh.n_faces == int(np.sum(raw.labels[pairs[:, 0]] * raw.labels[pairs[:, 1]] == -1))
     # The old crust has them (the degenerate power vertices at the samples) ...
     assert zero_raw > 0.02 * raw.mesh.n_faces and coincident_raw > 0.1 * len(raw.mesh.vertices)
     # ... the merged one no coincident vertices, and zero-area faces only where a
