@@ -226,14 +226,16 @@ CrustFigures crust_figures(const PowerCrust& pc) {
       n[1] += x[2] * y[0] - x[0] * y[2];
       n[2] += x[0] * y[1] - x[1] * y[0];
       const double d[3] = {x[0] - y[0], x[1] - y[1], x[2] - y[2]};
-      out.shortest_edge = std::min(out.shortest_edge, std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
+      out.shortest_edge =
+          std::min(out.shortest_edge, std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
     }
     std::sort(corners.begin(), corners.end());
     out.repeated += std::adjacent_find(corners.begin(), corners.end()) != corners.end();
     out.area += 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
   }
   for (const auto& [edge, uses] : edges)
-    out.closed_oriented = out.closed_oriented && uses == 1 && edges.count({edge.second, edge.first}) == 1;
+    out.closed_oriented =
+        out.closed_oriented && uses == 1 && edges.count({edge.second, edge.first}) == 1;
   out.euler = pc.vertices.rows - static_cast<index_t>(edges.size() / 2) + out.n_faces;
   return out;
 }
