@@ -43,16 +43,10 @@ def mesh_samples(mesh: Any, n: int, seed: int = 2, noise: float = 1e-4) -> np.nd
 
 
 def zero_area_faces(mesh: Any, diagonal: float) -> int:
-    """Faces of vector area below 1e-12 of the squared diagonal (the issue's measure)."""
-    v = np.asarray(mesh.vertices)
-    offsets, indices = np.asarray(mesh.offsets), np.asarray(mesh.indices)
-    face = np.repeat(np.arange(len(offsets) - 1), np.diff(offsets))
-    after = np.arange(len(indices)) + 1
-    wrap = after == offsets[1:][face]
-    after[wrap] = offsets[:-1][face[wrap]]
-    vector_area = np.zeros((len(offsets) - 1, 3))
-    np.add.at(vector_area, face, np.cross(v[indices], v[indices[after]]))
-    return int(np.sum(0.5 * np.linalg.norm(vector_area, axis=1) < 1e-12 * diagonal**2))
+    """Faces of area below 1e-12 of the squared diagonal (the issue's measure)."""
+    import shapequery as sq
+
+    return int(np.sum(sq.face_areas(mesh) < 1e-12 * diagonal**2))
 
 
 def run(sq: Any, name: str, samples: np.ndarray, mesh: Any, threads: int | None,

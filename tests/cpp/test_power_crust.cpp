@@ -53,6 +53,20 @@ SpherePoles sphere_poles(index_t n, unsigned seed) {
   return p;
 }
 
+/// n samples of the unit sphere, each pushed inward by up to 1e-3 of the radius.
+std::vector<double> noisy_sphere(index_t n, std::uint64_t seed) {
+  std::mt19937_64 g(seed);
+  std::normal_distribution<double> z;
+  std::uniform_real_distribution<double> u(0, 1e-3);
+  std::vector<double> s;
+  for (index_t i = 0; i < n; ++i) {
+    double x = z(g), y = z(g), w = z(g);
+    const double r = std::sqrt(x * x + y * y + w * w) / (1 + u(g));
+    s.insert(s.end(), {x / r, y / r, w / r});
+  }
+  return s;
+}
+
 }  // namespace
 
 TEST_CASE("power_crust: tangent-plane polytope of a sphere sample") {
@@ -145,16 +159,8 @@ TEST_CASE("power_crust: bad input") {
 }
 
 TEST_CASE("power_crust: on shapequery::poles of a noisy sphere sample") {
-  std::mt19937_64 g(6);
-  std::normal_distribution<double> z;
-  std::uniform_real_distribution<double> u(0, 1e-3);
   const index_t n = 1500;
-  std::vector<double> s;
-  for (index_t i = 0; i < n; ++i) {
-    double x = z(g), y = z(g), w = z(g);
-    const double r = std::sqrt(x * x + y * y + w * w) / (1 + u(g));
-    s.insert(s.end(), {x / r, y / r, w / r});
-  }
+  const std::vector<double> s = noisy_sphere(n, 6);
   const PointsView samples = points_view(s.data(), n);
   const Poles p = poles(samples);
   const PowerCrust pc = power_crust(samples, view(p));
@@ -243,16 +249,8 @@ CrustFigures crust_figures(const PowerCrust& pc) {
 }  // namespace
 
 TEST_CASE("power_crust: merge_degenerate merges the coincident power vertices") {
-  std::mt19937_64 g(8);
-  std::normal_distribution<double> z;
-  std::uniform_real_distribution<double> u(0, 1e-3);
   const index_t n = 3000;
-  std::vector<double> s;
-  for (index_t i = 0; i < n; ++i) {
-    double x = z(g), y = z(g), w = z(g);
-    const double r = std::sqrt(x * x + y * y + w * w) / (1 + u(g));
-    s.insert(s.end(), {x / r, y / r, w / r});
-  }
+  const std::vector<double> s = noisy_sphere(n, 8);
   const PointsView samples = points_view(s.data(), n);
   const Poles p = poles(samples);
   PowerCrustOptions o;
