@@ -507,17 +507,28 @@ def test_dask_arrays_equal_numpy(scheduler, client, fresh_rng):
     assert sq.contains(mesh, points).any() and not sq.contains(mesh, points).all()
 
 
+def _running_workers(client) -> set[str]:
+    return {address for address, worker in client.scheduler_info()["workers"].items()
+            if worker.get("status") == "running"}
+
+
 def test_dask_array_geometry_is_scattered_to_every_worker(client):
     """With a default client the mesh is sent once to each worker, before any chunk runs."""
     mesh = sq.Mesh(*conftest.perturbed_icosphere(3))
     points = np.random.default_rng(1).uniform(-3, 3, (2000, 3))
+    # Earlier tests kill workers; Dask scatters only to workers already running, so
+    # wait until both replacements are up before the scatter.
+    deadline = time.monotonic() + 60
+    while len(running := _running_workers(client)) != 2 or len(client.has_what()) != 2:
+        assert time.monotonic() < deadline, "the cluster did not settle on 2 running workers"
+        time.sleep(0.05)
     with client.as_current():
         before = {k for keys in client.has_what().values() for k in keys}
         lazy = sq.contains(mesh, da.from_array(points, chunks=500))
         held = client.has_what()
         new = {k for keys in held.values() for k in keys} - before
         assert len(new) == 1  # the mesh, and no chunk yet
-        assert all(new <= set(keys) for keys in held.values()) and len(held) == 2
+        assert all(new <= set(held[w]) for w in running)
         got = lazy.compute()
     np.testing.assert_array_equal(got, sq.contains(mesh, points))
 
