@@ -52,6 +52,18 @@ def sphere(rng: np.random.Generator, n: int) -> np.ndarray:
     return np.ascontiguousarray(p / np.linalg.norm(p, axis=1, keepdims=True))
 
 
+def rotated_box_faces(rng: np.random.Generator, n: int) -> np.ndarray:
+    """A grid on the six faces of a box, rigidly rotated: a subdivided CAD part, whose
+    face points are coplanar only up to the rotation's rounding."""
+    k = max(2, int(np.sqrt(n / 6)))
+    u = np.linspace(-1, 1, k)
+    a, b = (g.ravel() for g in np.meshgrid(u, u))
+    faces = [np.column_stack(np.roll([a, b, np.full_like(a, side)], shift, axis=0))
+             for shift in range(3) for side in (-1.0, 1.0)]
+    q, _ = np.linalg.qr(rng.normal(size=(3, 3)))
+    return np.ascontiguousarray(np.unique(np.vstack(faces), axis=0) * [2.0, 1.0, 0.5] @ q.T + [0.3, -2, 5])
+
+
 def tight_volume(points: np.ndarray, rotation: np.ndarray) -> float:
     """Volume of the smallest box with these axes around the points (the nearest
     rotation, as Open3D's R is orthonormal to ~1e-8 and its box can miss points)."""
@@ -109,17 +121,20 @@ def main() -> int:
     cases: list[Case] = []
 
     hull_answer = lambda h: {"vertices": len(h.vertex_indices), "volume": h.volume}  # noqa: E731
-    for kind, make in (("ball", ball), ("sphere", sphere)):
-        n = size(10**6)
+    where = {"ball": "in a ball", "sphere": "on a sphere",
+             "flat": "on the faces of a rotated box (nearly coplanar)"}
+    for kind, make, n in (("ball", ball, size(10**6)), ("sphere", sphere, size(10**6)),
+                          ("flat", rotated_box_faces, size(3 * 10**5))):
         pts = make(rng, n)
-        c = Case(f"hull_{kind}", f"convex hull of {n} points {'in a ball' if kind == 'ball' else 'on a sphere'}")
+        n = len(pts)
+        c = Case(f"hull_{kind}", f"convex hull of {n} points {where[kind]}")
         print(f"\n{c.description}")
         c.run("shapequery convex_hull", lambda: sq.convex_hull(pts), hull_answer, r)
         c.run("shapequery convex_hull (delaunay)", lambda: sq.convex_hull(pts, method="delaunay"),
               hull_answer, pr)
         if scipy_spatial:
             c.run("scipy ConvexHull (qhull)", lambda: scipy_spatial.ConvexHull(pts),
-                  lambda h: {"vertices": len(h.vertices), "volume": float(h.volume)}, r if kind == "ball" else pr)
+                  lambda h: {"vertices": len(h.vertices), "volume": float(h.volume)}, r if kind != "sphere" else pr)
         if trimesh:
             c.run("trimesh convex_hull", lambda: trimesh.convex.convex_hull(pts),
                   lambda m: {"vertices": len(m.vertices), "volume": float(m.volume)}, pr)
@@ -221,9 +236,9 @@ def main() -> int:
         x, y = by[case].best(a) if case in by else None, by[case].best(b) if case in by else None
         return None if not x or not y else y["best_s"] / x["best_s"]
 
-    for kind in ("ball", "sphere"):
+    for kind in ("ball", "sphere", "flat"):
         q = ratio(f"hull_{kind}", "shapequery convex_hull", "scipy ConvexHull (qhull)")
-        results.append((f"hull of points {'in a ball' if kind == 'ball' else 'on a sphere'} at least as fast as qhull"
+        results.append((f"hull of points {where[kind]} at least as fast as qhull"
                         + (f" ({q:.2f}x)" if q else ""), None if q is None else q >= 1))
     q = ratio("min_ball", "shapequery minimal_enclosing_ball", "trimesh minimum_nsphere")
     results.append(("minimal ball >= 10x faster than trimesh" + (f" ({q:.1f}x)" if q else ""),

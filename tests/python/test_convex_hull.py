@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from fractions import Fraction
+
 import numpy as np
 import pytest
 import shapequery as sq
@@ -234,3 +236,54 @@ def test_filter_on_a_grid_with_exact_degeneracies():
     assert hull.vertex_indices.tolist() == corners
     assert hull.volume == 8000.0
     assert sq.convex_hull(grid, merge_coplanar=True).mesh.face_sizes.tolist() == [4] * 6
+
+
+def _exact_integers(points: np.ndarray) -> list[list[int]]:
+    """The points times one power of two, as Python integers: exact, so that their
+    determinants are exact."""
+    scale = max(Fraction(float(x)).denominator for x in points.ravel())
+    return [[int(Fraction(float(x)) * scale) for x in row] for row in points]
+
+
+def _orientation(a: list[int], b: list[int], c: list[int], d: list[int]) -> int:
+    u = [b[i] - a[i] for i in range(3)]
+    v = [c[i] - a[i] for i in range(3)]
+    w = [d[i] - a[i] for i in range(3)]
+    det = (u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0])
+           + u[2] * (v[0] * w[1] - v[1] * w[0]))
+    return (det > 0) - (det < 0)
+
+
+def test_nearly_coplanar_faces_give_the_exact_hull():
+    """A grid on the faces of a rotated box, as a subdivided CAD part after a rigid
+    motion: its face points are coplanar only up to the rotation's rounding, where
+    quickhull's choice of the farthest point is all ties. Oracle in exact integer
+    arithmetic: every input point is on the inner side of every hull triangle, and every
+    hull vertex is extreme (its triangles lie in at least three distinct planes)."""
+    u = np.linspace(-1, 1, 9)
+    a, b = (g.ravel() for g in np.meshgrid(u, u))
+    faces = [np.column_stack(np.roll([a, b, np.full_like(a, side)], shift, axis=0))
+             for shift in range(3) for side in (-1.0, 1.0)]
+    box = np.unique(np.vstack(faces), axis=0) * [2.0, 1.0, 0.5]
+    points = np.ascontiguousarray(box @ random_rotation(3).T + [0.3, -2, 5])
+    hull = sq.convex_hull(points)
+    assert_closed_outward(hull)
+    assert hull.volume == pytest.approx(8.0, rel=1e-12)
+    exact = _exact_integers(points)
+    corner = [exact[i] for i in hull.vertex_indices]
+    for t in hull.triangles:
+        a_, b_, c_ = (corner[i] for i in t)
+        assert all(_orientation(a_, b_, c_, p) <= 0 for p in exact)
+    incident: list[list[int]] = [[] for _ in corner]
+    for f, t in enumerate(hull.triangles):
+        for i in t:
+            incident[i].append(f)
+    for v, around in enumerate(incident):
+        planes: list[int] = []
+        for f in around:
+            tri = [corner[i] for i in hull.triangles[f]]
+            if not any(all(_orientation(*[corner[i] for i in hull.triangles[g]], p) == 0 for p in tri)
+                       for g in planes):
+                planes.append(f)
+        assert len(planes) >= 3, f"hull vertex {v} is not extreme"
+    assert len(hull.vertex_indices) > 8  # rounding makes more than the corners extreme

@@ -36,6 +36,74 @@ Point point(const PointsView& p, index_t i) {
   return Point(r[0], r[1], r[2]);
 }
 
+// Not the indexed-output overload convex_hull_3(first, last, vertices, faces): in
+// CGAL 5.5 it takes the kernel itself as traits, whose Plane_3 has rounded double
+// coefficients, and fails on real scans (an assertion, or heap corruption without
+// assertions, on 300k armadillo vertices). Convex_hull_traits_3 with Tag_true keeps
+// planes as point triples and filters the predicate exactly.
+using ExactTraits = CGAL::Convex_hull_traits_3<K, CGAL::Default, CGAL::Tag_true>;
+
+// Quickhull's choice of the farthest outside point only orders the work: every
+// point of an outside set is already strictly outside (an exact test), so any of
+// them keeps the hull exact. CGAL compares the distances exactly, and among the
+// nearly coplanar points of a rotated flat face nearly every comparison is a tie
+// that falls back to GMP rationals (3.3 s against qhull's 3 ms on 1,536 faces).
+// These traits compare them in doubles. The comparison also picks the fourth
+// point of the first simplex: FastFarthestTraits is only used when the first three
+// input points leave a point far (1e-10 L^3, the error is ~1e-15 L^3) off their plane.
+struct FastFarthestTraits : ExactTraits {
+  struct Less_signed_distance_to_plane_3 {
+    using result_type = bool;
+    bool operator()(const Plane_3& h, const Point& s1, const Point& s2) const {
+      const Vec3 p{h.p().x(), h.p().y(), h.p().z()};
+      const Vec3 n = cross(Vec3{h.q().x(), h.q().y(), h.q().z()} - p,
+                           Vec3{h.r().x(), h.r().y(), h.r().z()} - p);
+      return dot(n, Vec3{s1.x(), s1.y(), s1.z()} - p) < dot(n, Vec3{s2.x(), s2.y(), s2.z()} - p);
+    }
+  };
+  Less_signed_distance_to_plane_3 less_signed_distance_to_plane_3_object() const { return {}; }
+};
+
+// Moves to the front of `pts` three points spanning a large triangle, and says
+// whether some point lies far enough off its plane for FastFarthestTraits.
+bool lead_with_wide_triangle(std::vector<Point>& pts) {
+  const auto at = [&](std::size_t i) { return Vec3{pts[i].x(), pts[i].y(), pts[i].z()}; };
+  std::size_t lo = 0, hi = 0;
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    if (pts[i].x() < pts[lo].x()) lo = i;
+    if (pts[i].x() > pts[hi].x()) hi = i;
+  }
+  const Vec3 a = at(lo), ab = at(hi) - a;
+  std::size_t far = lo;
+  double best = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const double d = norm(cross(ab, at(i) - a));
+    if (d > best) best = d, far = i;
+  }
+  const Vec3 n = cross(ab, at(far) - a);
+  double height = 0, extent = 0;
+  Vec3 lower = a, upper = a;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const Vec3 p = at(i);
+    height = std::max(height, std::abs(dot(n, p - a)));
+    lower = {std::min(lower.x, p.x), std::min(lower.y, p.y), std::min(lower.z, p.z)};
+    upper = {std::max(upper.x, p.x), std::max(upper.y, p.y), std::max(upper.z, p.z)};
+  }
+  extent = norm(upper - lower);
+  if (!(height > 1e-10 * extent * extent * extent) || lo == hi || far == lo || far == hi)
+    return false;
+  // CGAL starts from the first point, the first point unequal to it and the
+  // first point not collinear with those two.
+  const Point first = pts[lo], second = pts[hi], third = pts[far];
+  std::vector<Point> rest;
+  rest.reserve(pts.size());
+  rest.push_back(first), rest.push_back(second), rest.push_back(third);
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    if (i != lo && i != hi && i != far) rest.push_back(pts[i]);
+  pts.swap(rest);
+  return true;
+}
+
 // Quickhull on the listed input indices. CGAL runs on plain points (its
 // statically filtered predicates are faster than through an index adapter);
 // the hull vertices are mapped back to input indices by their exact coordinates.
@@ -49,15 +117,12 @@ HullTriangles quickhull_indices(const PointsView& points, const std::vector<std:
   if (sorted.size() > 50000) CGAL::spatial_sort(sorted.begin(), sorted.end());
   std::vector<Point> vertices;
   std::vector<std::array<std::size_t, 3>> faces;
-  // Not the indexed-output overload convex_hull_3(first, last, vertices, faces): in
-  // CGAL 5.5 it takes the kernel itself as traits, whose Plane_3 has rounded double
-  // coefficients, and fails on real scans (an assertion, or heap corruption without
-  // assertions, on 300k armadillo vertices). Convex_hull_traits_3 with Tag_true keeps
-  // planes as point triples and filters the predicate exactly.
-  using Traits = CGAL::Convex_hull_traits_3<K, CGAL::Default, CGAL::Tag_true>;
   CGAL::Convex_hull_3::internal::Indexed_triangle_set<decltype(vertices), decltype(faces)> its(
       vertices, faces);
-  CGAL::convex_hull_3(sorted.begin(), sorted.end(), its, Traits());
+  if (lead_with_wide_triangle(sorted))
+    CGAL::convex_hull_3(sorted.begin(), sorted.end(), its, FastFarthestTraits());
+  else
+    CGAL::convex_hull_3(sorted.begin(), sorted.end(), its, ExactTraits());
   struct Hash {
     std::size_t operator()(const Point& p) const {
       std::size_t h = 0;
