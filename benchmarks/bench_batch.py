@@ -40,7 +40,8 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench_mesh_queries import _loadavg, git_info, machine_info  # noqa: E402
+from _common import loadavg, machine_line  # noqa: E402
+from bench_mesh_queries import git_info, machine_info  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
 #: Triangle meshes the collection is made from (names relative to the mesh folder).
@@ -253,7 +254,7 @@ def main(argv: list[str] | None = None) -> int:
 
     folder = Path(args.dir or tempfile.mkdtemp(prefix="sq_batch_"))
     folder.mkdir(parents=True, exist_ok=True)
-    print(f"load average {_loadavg()} on {os.cpu_count()} cores")
+    print(f"{machine_line()}, load average {loadavg()}")
     start = time.perf_counter()
     paths, faces = generate(folder, args.files, args.max_faces)
     print(f"generated {len(paths)} files in {time.perf_counter() - start:.1f} s: faces "
@@ -318,8 +319,8 @@ def main(argv: list[str] | None = None) -> int:
                    f"{scaling:.2f}x"))
     for label, ok, value in checks:
         print(f"{'PASS' if ok else 'FAIL'}  {label}: {value}")
-    print(f"load average {_loadavg()}")
-    results.update(checks={label: ok for label, ok, _ in checks}, loadavg=_loadavg(),
+    print(f"load average {loadavg()}")
+    results.update(checks={label: ok for label, ok, _ in checks}, loadavg=loadavg(),
                    machine=machine_info(), git=git_info())
     if args.json:
         Path(args.json).write_text(json.dumps(results, indent=2, default=str))
