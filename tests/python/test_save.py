@@ -115,3 +115,60 @@ def test_bad_arguments(tmp_path) -> None:
         sq.save_balls(tmp_path / "b.ply", balls, properties={"label": np.ones(2)})
     with pytest.raises(sq.InvalidInputError, match="bad or repeated property name 'radius'"):
         sq.save_balls(tmp_path / "b.ply", balls, properties={"radius": np.ones(3)})
+
+
+# ------------------------------------------------- one polygon of k vertices (issue 15)
+
+
+def _polygon(k: int) -> sq.Mesh:
+    """A regular k-gon whose coordinates need all 17 digits."""
+    t = np.linspace(0, 2 * np.pi, k, endpoint=False)
+    vertices = np.column_stack([np.cos(t), np.sin(t), np.full(k, np.pi)])
+    return sq.Mesh.from_csr(vertices, np.array([0, k]), np.arange(k))
+
+
+def _naive_ascii(path) -> tuple[np.ndarray, list[list[int]]]:
+    """Vertices and faces of an ASCII OFF or PLY written by save, read line by line."""
+    lines = path.read_text().splitlines()
+    if lines[0] == "ply":
+        end = lines.index("end_header")
+        counts = [int(ln.split()[2]) for ln in lines[:end] if ln.startswith("element")]
+        body = lines[end + 1 :]
+    else:
+        counts = [int(x) for x in lines[1].split()[:2]]
+        body = lines[2:]
+    nv, nf = counts
+    assert len(body) == nv + nf
+    vertices = np.array([[float(x) for x in ln.split()] for ln in body[:nv]])
+    faces = [[int(x) for x in ln.split()] for ln in body[nv:]]
+    assert all(f[0] == len(f) - 1 for f in faces)
+    return vertices, [f[1:] for f in faces]
+
+
+@pytest.mark.parametrize(("ext", "encoding"), [("off", "binary"), ("ply", "ascii")])
+def test_one_large_polygon_is_written_in_linear_work(tmp_path, ext, encoding) -> None:
+    # Time grows like the size: 8x the vertices cost ~8x (joining column by column cost
+    # ~64x). Best of 5 in the same run against the machine's noise; the bound is loose.
+    import time
+
+    def seconds(k: int) -> float:
+        mesh, best = _polygon(k), np.inf
+        for _ in range(5):
+            start = time.process_time()
+            sq.save(tmp_path / f"p.{ext}", mesh, encoding=encoding)  # type: ignore[arg-type]
+            best = min(best, time.process_time() - start)
+        return best
+
+    small, large = seconds(5_000), seconds(40_000)
+    assert large < 20 * max(small, 1e-3), (small, large)
+
+
+@pytest.mark.parametrize(("ext", "encoding"), [("off", "binary"), ("ply", "ascii")])
+def test_one_polygon_of_100000_vertices_round_trips(tmp_path, ext, encoding) -> None:
+    k = 100_000
+    mesh = _polygon(k)
+    path = tmp_path / f"p.{ext}"
+    sq.save(path, mesh, encoding=encoding)  # type: ignore[arg-type]
+    vertices, faces = _naive_ascii(path)
+    np.testing.assert_array_equal(vertices, mesh.vertices)
+    assert faces == [list(range(k))]

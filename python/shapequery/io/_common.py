@@ -270,26 +270,31 @@ class Rows:
 
 
 def format_rows(columns: list[np.ndarray]) -> bytes:
-    """ASCII rows, one per element, floats with 17 significant digits (exact round trip)."""
+    """ASCII rows, one per element, floats with 17 significant digits (exact round trip).
+
+    One ``%`` over a template of the whole table: linear in its size for any number of
+    columns (joining column by column was quadratic in the row length).
+    """
     if not columns or not len(columns[0]):
         return b""
-    parts = []
-    for c in columns:
-        fmt = "%.17g" if c.dtype.kind == "f" else "%d"
-        parts.append(np.char.mod(fmt, c))
-    rows = parts[0]
-    for p in parts[1:]:
-        rows = np.char.add(np.char.add(rows, " "), p)
-    return ("\n".join(rows.tolist()) + "\n").encode()
+    row = " ".join("%.17g" if c.dtype.kind == "f" else "%d" for c in columns) + "\n"
+    table = np.empty((len(columns[0]), len(columns)), dtype=object)
+    for j, c in enumerate(columns):
+        table[:, j] = c.tolist()
+    return ((row * len(table)) % tuple(table.ravel().tolist())).encode()
 
 
 def face_lines(offsets: np.ndarray, indices: np.ndarray) -> bytes:
+    """``n i_1 .. i_n``, a line per face; linear in the number of indices for any face size."""
     sizes = np.diff(offsets)
-    if not len(sizes):
+    m = len(sizes)
+    if not m:
         return b""
-    if sizes.min() == sizes.max():
-        k = int(sizes[0])
-        table = np.column_stack([np.full(len(sizes), k), indices.reshape(-1, k)])
-        return format_rows([table[:, j] for j in range(k + 1)])
-    text = (" ".join(map(str, face)) for face in np.split(indices, offsets[1:-1]))
-    return ("\n".join(f"{s} {t}" for s, t in zip(sizes.tolist(), text)) + "\n").encode()
+    at = offsets[:-1] + np.arange(m)  # where each face's size goes in the token stream
+    tokens = np.empty(m + len(indices), dtype=np.int64)
+    is_size = np.zeros(len(tokens), dtype=bool)
+    is_size[at] = True
+    tokens[at], tokens[~is_size] = sizes, indices
+    template = np.tile(np.frombuffer(b"%d ", dtype=np.uint8), (len(tokens), 1))
+    template[np.append(at[1:], len(tokens)) - 1, 2] = ord("\n")  # after each face's last
+    return (template.tobytes().decode() % tuple(tokens.tolist())).encode()
