@@ -840,3 +840,194 @@ def test_unsupported_variants(tmp_path):
         sq.load(write(tmp_path, "b.off", "OFF BINARY\n"))
     with pytest.raises(sq.NotSupportedError, match="4OFF"):
         sq.load(write(tmp_path, "h.off", "4OFF\n1 0 0\n0 0 0 1\n"))
+
+
+# ------------------------------------- issue 15: wrong exceptions, silent wrong answers
+# Each file below is malformed by construction (the oracle): the reader must raise
+# InvalidInputError naming the file, where (line, byte or element row) and what was wrong.
+
+TRI_OFF = b"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"
+TRI_OBJ = b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"
+TRI_PLY = (b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+           b"property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+           b"end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
+TRI_STL = ascii_stl([[[0, 0, 0], [1, 0, 0], [0, 1, 0]]]).encode()
+BIG = b"99999999999999999999"  # > 2**63
+
+
+def free_layout(off: bytes) -> bytes:
+    """The OFF with its data as one line of tokens (the token reader's path)."""
+    head, counts, body = off.split(b"\n", 2)
+    return head + b"\n" + counts + b"\n" + body.replace(b"\n", b" ") + b"\n"
+
+
+def test_the_well_formed_templates_load(tmp_path):
+    # the files the cases below break, each loading as the one triangle
+    for name, data in (("t.off", TRI_OFF), ("t.obj", TRI_OBJ), ("t.ply", TRI_PLY),
+                       ("t.stl", TRI_STL)):
+        assert_mesh(sq.load(write(tmp_path, name, data)), [0, 0, 0, 1, 0, 0, 0, 1, 0],
+                    [[0, 1, 2]])
+
+
+@pytest.mark.parametrize(
+    ("name", "data", "message"),
+    [
+        # not UTF-8 (was UnicodeDecodeError)
+        ("utf.off", TRI_OFF.replace(b"1 0 0", b"1 0 \xff"), r"utf\.off: line 4: cannot parse '\\xff'"),
+        ("utf.off", TRI_OFF.replace(b"3 0 1 2", b"3 0 1 \xfe2"), r"line 6: cannot parse '\\xfe2'"),
+        ("utf.obj", TRI_OBJ.replace(b"f 1 2 3", b"f 1 2 \xff"),
+         r"utf\.obj: line 4: face 0: bad vertex entry '\\xff'"),
+        ("utf.obj", TRI_OBJ.replace(b"v 1 0 0", b"v 1 0 \xc3"), r"line 2: cannot parse vertex 1"),
+        # indices beyond int64 (was OverflowError, or a message naming 2**63 - 1)
+        ("big.off", TRI_OFF.replace(b"3 0 1 2", b"3 0 1 " + BIG),
+         r"big\.off: line 6: '99999999999999999999' does not fit a 64-bit integer"),
+        ("big.off", free_layout(TRI_OFF.replace(b"3 0 1 2", b"3 0 1 " + BIG)),
+         r"big\.off: truncated"),  # neither layout reads it: the line layout's message
+        ("big.obj", TRI_OBJ.replace(b"f 1 2 3", b"f 1 2 " + BIG),
+         r"big\.obj: line 4: face 0: bad vertex entry '99999999999999999999': it does not fit"),
+        ("big.obj", TRI_OBJ.replace(b"f 1 2 3", b"f 1 -2 -" + BIG + b"/1"),
+         r"line 4: face 0: bad vertex entry '-99999999999999999999/1': it does not fit"),
+        ("big.ply", TRI_PLY.replace(b"3 0 1 2", b"3 0 1 " + BIG),
+         r"big\.ply: line 13: '99999999999999999999' does not fit a 64-bit integer"),
+        # counts a file cannot hold, checked before allocating (was MemoryError: 745 GiB)
+        ("count.off", TRI_OFF.replace(b"3 1 0", b"3 100000000000 0"),
+         r"count\.off: truncated: 3 vertices and 100000000000 faces declared"),
+        ("count.off", free_layout(TRI_OFF.replace(b"3 1 0", b"3 100000000000 0")),
+         r"truncated: 3 vertices and 100000000000 faces declared"),
+        ("count.off", TRI_OFF.replace(b"3 1 0", BIG + b" 1 0"), r"line 2: expected the counts"),
+        ("count.ply", TRI_PLY.replace(b"vertex 3", b"vertex 9223372036854775808"),
+         r"count\.ply: header line 3: .* the count a decimal integer in \[0, 2\*\*63\)"),
+        ("count.ply", TRI_PLY.replace(b"vertex 3", b"vertex 18446744073709551615"),
+         r"header line 3: .* the count a decimal integer"),
+        # Python's number syntax is not the formats' (1_0 was read as 10)
+        ("sep.obj", TRI_OBJ.replace(b"v 1 0 0", b"v 1_0 0 0"),
+         r"sep\.obj: line 2: cannot parse vertex 1: '1_0 0 0'"),
+        ("sep.obj", TRI_OBJ.replace(b"f 1 2 3", b"f 1 2 3_0"), r"line 4: face 0: bad vertex entry '3_0'"),
+        ("sep.off", TRI_OFF.replace(b"1 0 0", b"1_0 0 0"), r"sep\.off: line 4: cannot parse '1_0'"),
+        ("sep.off", TRI_OFF.replace(b"3 1 0", b"3 1_0 0"), r"line 2: expected the counts"),
+        ("sep.off", TRI_OFF.replace(b"3 0 1 2", b"3 0 1 0_2"), r"line 6: cannot parse '0_2'"),
+        ("sep.ply", TRI_PLY.replace(b"vertex 3", b"vertex 3_0"), r"header line 3: cannot parse"),
+        ("sep.ply", TRI_PLY.replace(b"\n1 0 0", b"\n1_0 0 0"), r"line 11: cannot parse '1_0'"),
+        ("sep.stl", TRI_STL.replace(b"vertex 1 0 0", b"vertex 1_0 0 0"),
+         r"sep\.stl: line 5: cannot parse vertex '1_0 0 0'"),
+        ("hex.obj", TRI_OBJ.replace(b"v 1 0 0", b"v 0x1 0 0"), r"line 2: cannot parse vertex 1"),
+        ("nan.off", TRI_OFF.replace(b"1 0 0", b"1 0 nan(1)"), r"line 4: cannot parse 'nan\(1\)'"),
+        ("wide.obj", TRI_OBJ.replace(b"v 1 0 0", "v １ 0 0".encode()),
+         r"line 2: cannot parse vertex 1: '\\xef\\xbc\\x91 0 0'"),  # a fullwidth digit
+        # not an OBJ file (loaded as an empty mesh)
+        ("html.obj", b"<!DOCTYPE html>\n<title>404 Not Found</title>\n",  # a server's page
+         r"html\.obj: line 1: expected a statement .*, found '<!DOCTYPE'"),
+        ("text.obj", TRI_OBJ.replace(b"v 1 0 0", b"v1.0 0 0"),
+         r"line 2: expected a statement \(a keyword such as 'v' or 'f'\), found 'v1\.0'"),
+        ("nul.obj", TRI_OBJ + b"\0\0", r"nul\.obj: line 5 \(byte 32\): byte 0x00 is a control"),
+        ("nul.off", TRI_OFF.replace(b"0 1 0", b"0 1 \x010"), r"line 5 \(byte 26\): byte 0x01"),
+    ],
+)
+def test_malformed_numbers_counts_and_bytes(tmp_path, name, data, message):
+    with pytest.raises(InvalidInputError, match=message):
+        sq.load(write(tmp_path, name, data))
+
+
+def test_text_marks_that_are_not_content(tmp_path):
+    # a UTF-8 byte order mark and a DOS end-of-file mark change nothing (a BOM used to
+    # hide the first vertex line); 4 vertices so that losing one would go unnoticed
+    obj = b"v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 2 3 4\n"
+    off = b"OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 1 2 3\n"
+    for name, data in (("m.obj", obj), ("m.off", off)):
+        for marked in (b"\xef\xbb\xbf" + data, data + b"\x1a"):
+            assert_mesh(sq.load(write(tmp_path, name, marked)),
+                        [0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1], [[1, 2, 3]])
+
+
+def binary_ply_header(value_type: str, count_type: str = "uchar") -> bytes:
+    return ("ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+            "property float y\nproperty float z\nelement face 1\n"
+            f"property list {count_type} {value_type} vertex_indices\nend_header\n").encode()
+
+
+TRI_VERTICES = struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0)
+
+
+@pytest.mark.parametrize(
+    ("value_type", "row", "message"),
+    [
+        ("float", struct.pack("<B3f", 3, 0.9, 1.7, 2.9), r"got 0\.89999997"),  # was [0, 1, 2]
+        ("double", struct.pack("<B3d", 3, 0, 1, 2.5), r"got 2\.5"),
+        ("double", struct.pack("<B3d", 3, 0, 1, np.inf), r"got inf"),
+        ("double", struct.pack("<B3d", 3, 0, 1, np.nan), r"got nan"),
+        ("double", struct.pack("<B3d", 3, 0, 1, 1e300), r"got 1e\+300"),
+        ("uint64", struct.pack("<B3Q", 3, 0, 1, 2**64 - 1), r"got 18446744073709551615"),
+    ],
+)
+def test_binary_ply_indices_that_are_not_integers(tmp_path, value_type, row, message):
+    path = write(tmp_path, "f.ply", binary_ply_header(value_type) + TRI_VERTICES + row)
+    with pytest.raises(InvalidInputError, match=r"f\.ply: element 'face' row 0: a vertex "
+                       r"index must be an integer that int64 holds, " + message):
+        sq.load(path)
+    integral = struct.pack("<B", 3) + np.array([0, 1, 2], dtype=_PLY_NUMPY[value_type]).tobytes()
+    path = write(tmp_path, "f.ply", binary_ply_header(value_type) + TRI_VERTICES + integral)
+    assert_mesh(sq.load(path), [0, 0, 0, 1, 0, 0, 0, 1, 0], [[0, 1, 2]])
+
+
+_PLY_NUMPY = {"float": "<f4", "double": "<f8", "uint64": "<u8"}
+
+
+@pytest.mark.parametrize(
+    ("header", "body", "message"),
+    [
+        # rows that need more bytes than the file has (np.frombuffer's ValueError or an
+        # allocation of count * row size before)
+        ("element vertex 9223372036854775807\nproperty float x\nproperty float y\n"
+         "property float z\n", b"\0" * 12,
+         r"element 'vertex' row 1: the file is truncated: 9223372036854775807 rows of at "
+         r"least 12 bytes need"),
+        # an element of no properties: rows of no bytes, however many
+        ("element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+         "element nothing 9223372036854775807\n", TRI_VERTICES, None),
+        # a first list longer than the file (was numpy's "dtype size overflow" ValueError)
+        ("element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+         "element face 1\nproperty list uint64 int vertex_indices\n",
+         TRI_VERTICES + struct.pack("<Q", 2**64 - 1), r"element 'face' row 0: the file is trunc"),
+        ("element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+         "element face 2\nproperty list uint int vertex_indices\n",
+         TRI_VERTICES + struct.pack("<I3i", 3, 0, 1, 2) + struct.pack("<I", 2**32 - 1),
+         r"element 'face' row 1: the file is truncated"),
+    ],
+)
+def test_binary_ply_sizes_checked_against_the_file(tmp_path, header, body, message):
+    data = f"ply\nformat binary_little_endian 1.0\n{header}end_header\n".encode() + body
+    path = write(tmp_path, "s.ply", data)
+    if message is None:
+        assert_mesh(sq.load(path), [0, 0, 0, 1, 0, 0, 0, 1, 0], np.zeros((0, 3), np.int64))
+    else:
+        with pytest.raises(InvalidInputError, match=r"s\.ply: " + message):
+            sq.load(path)
+
+
+def test_binary_stl_size_tests_do_not_wrap(tmp_path):
+    # 84 + 50 * (2**31 + 24) wraps to 1,284 in 32-bit arithmetic: this 1,284-byte file
+    # must not be taken for 2**31 + 24 triangles (nor allocate for them)
+    data = b"solid wrap".ljust(80) + struct.pack("<I", 2**31 + 24) + b"\x01" * 1200
+    assert len(data) == 1284 == (84 + 50 * (2**31 + 24)) % 2**32
+    with pytest.raises(InvalidInputError, match=r"w\.stl: triangle 24: the binary STL is "
+                       r"truncated: the header declares 2147483672 triangles"):
+        sq.load(write(tmp_path, "w.stl", data))
+
+
+@pytest.mark.parametrize("header", [b"", b"solid exported by a CAD program"])
+def test_binary_stl_missing_its_last_triangle(tmp_path, header):
+    # (loaded as 0 vertices and 0 faces): whatever the header says, a binary file of the
+    # wrong size for its count is an error, not an empty ASCII solid
+    data = binary_stl(stl_triangles(), header)
+    with pytest.raises(InvalidInputError, match=r"m\.stl: triangle 5: the binary STL is "
+                       r"truncated: the header declares 6 triangles"):
+        sq.load(write(tmp_path, "m.stl", data[:-50]))
+
+
+@pytest.mark.parametrize("suffix", MESH_SUFFIXES)
+@pytest.mark.parametrize("seed", range(8))
+def test_random_bytes_are_not_a_mesh(tmp_path, suffix, seed):
+    # 1 KiB of random bytes (an empty mesh when named .obj): not a mesh in any format
+    data = np.random.default_rng(seed).bytes(1024)
+    with pytest.raises(InvalidInputError, match=re.escape(f"r{suffix}: ")):
+        sq.load(write(tmp_path, f"r{suffix}", data))

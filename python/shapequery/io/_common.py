@@ -60,8 +60,31 @@ def line_of(data: bytes, pos: int) -> int:
     return data.count(b"\n", 0, pos) + 1
 
 
+# The bytes a text file holds: all but the C0 controls that are not whitespace, and DEL.
+_TEXT_BYTES = bytes(range(0x20, 0x7F)) + b"\t\n\r\x0b\x0c" + bytes(range(0x80, 0x100))
+
+
+def is_text(data: bytes) -> bool:
+    """Whether ``data`` holds only bytes a text file holds."""
+    return not data.translate(None, _TEXT_BYTES)
+
+
+def check_text(path: str, data: bytes, what: str) -> None:
+    """Raise at the first byte that no text file holds (``what``: "OBJ", say)."""
+    data = data.rstrip(b"\x1a")  # a DOS end-of-file mark may end it
+    others = data.translate(None, _TEXT_BYTES)
+    if others:
+        at = min(data.find(bytes([c])) for c in set(others))
+        raise error(path, f"line {line_of(data, at)} (byte {at})",
+                    f"byte 0x{data[at]:02x} is a control character: not a text {what} file")
+
+
 def normalize_text(data: bytes) -> bytes:
-    """LF line ends and no ``#`` comments (each runs to the end of its line)."""
+    """LF line ends, no ``#`` comments (each runs to the end of its line), no UTF-8 byte
+    order mark, no DOS end-of-file mark (Ctrl-Z)."""
+    if data.startswith(b"\xef\xbb\xbf"):
+        data = data[3:]
+    data = data.rstrip(b"\x1a")
     if b"\r" in data:
         data = data.replace(b"\r\n", b"\n").replace(b"\r", b"\n")
     if b"#" in data:
@@ -86,11 +109,58 @@ def token_counts(text: bytes, n_lines: int) -> np.ndarray:
     return np.bincount(line, minlength=n_lines).astype(np.int64)
 
 
-def parse_tokens(tokens: list[bytes], dtype: type) -> np.ndarray:
-    """Byte-string tokens as numbers (ValueError for a bad one)."""
-    if not tokens:
-        return np.empty(0, dtype=dtype)
-    return np.array(tokens, dtype=bytes).astype(dtype)
+# The numbers of the text formats (OBJ, OFF, ASCII PLY, ASCII STL): C's decimal syntax, what
+# strtod reads less its hex and nan(...) forms. Not Python's float() and int(), which also
+# take "1_0", non-ASCII digits and surrounding whitespace.
+_NUMBER: dict[type, re.Pattern[bytes]] = {
+    np.float64: re.compile(
+        rb"[+-]?(?:(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?|inf(?:inity)?|nan)", re.I
+    ),
+    np.int64: re.compile(rb"[+-]?[0-9]+"),
+}
+_INT64 = np.iinfo(np.int64)
+
+
+def _byte_set(chars: bytes) -> np.ndarray:
+    table = np.zeros(256, dtype=bool)
+    table[np.frombuffer(chars + b" \t\n\r\x0b\x0c", dtype=np.uint8)] = True
+    return table
+
+
+# The bytes a text of such numbers holds: only such a text goes to numpy's C parser, whose
+# result then matches the syntax above exactly (a token it splits or stops in fails the count).
+_NUMBER_BYTES: dict[type, np.ndarray] = {np.float64: _byte_set(b"0123456789+-.eEnaiftyNAIFTY"),
+                 np.int64: _byte_set(b"0123456789+-")}  # fmt: skip
+
+
+def shown(token: bytes) -> str:
+    """A token quoted for a message, any byte that is not printable ASCII escaped."""
+    return repr(token)[1:]
+
+
+class NumberError(ValueError):
+    """Token ``index`` of a text is not a number of the kind wanted (``too_large``: an
+    integer outside int64's range); the message says which."""
+
+    def __init__(self, index: int, message: str, too_large: bool = False) -> None:
+        super().__init__(message)
+        self.index, self.too_large = index, too_large
+
+
+def bad_number(tokens: list[bytes], dtype: type) -> NumberError | None:
+    """The error for the first token that is not a number of ``dtype``, or None."""
+    pattern = _NUMBER[dtype]
+    for i, token in enumerate(tokens):
+        if not pattern.fullmatch(token):
+            return NumberError(i, f"cannot parse {shown(token)}")
+        if dtype is np.int64 and not _INT64.min <= int(token) <= _INT64.max:
+            return NumberError(i, f"{shown(token)} does not fit a 64-bit integer", True)
+    return None
+
+
+def parse_int(token: bytes) -> int | None:
+    """A decimal integer that int64 holds, or None."""
+    return None if bad_number([token], np.int64) else int(token)
 
 
 def _fromstring_raises() -> bool:
@@ -121,24 +191,41 @@ def _fromstring(text: bytes, dtype: type) -> np.ndarray | None:
 
 
 def parse_text(text: bytes, count: int, dtype: type) -> np.ndarray:
-    """The ``count`` whitespace-separated numbers of ``text``; ValueError for anything else."""
-    if count:
+    """The ``count`` whitespace-separated numbers of ``text`` (int64 or float64).
+
+    NumberError at the first token that is not a number of that kind (or an integer out of
+    int64's range); ValueError if there are not ``count`` tokens.
+    """
+    if not count and not text.strip():
+        return np.empty(0, dtype=dtype)
+    if _NUMBER_BYTES[dtype][np.frombuffer(text, dtype=np.uint8)].all():
         values = _fromstring(text, dtype)
-        if values is not None and values.size == count:
+        # strtoll saturates: an extreme integer is checked token by token below
+        if values is not None and values.size == count and (
+            dtype is np.float64 or not np.isin(values, (_INT64.min, _INT64.max)).any()
+        ):
             return values
     tokens = text.split()
+    error = bad_number(tokens, dtype)
+    if error is not None:
+        raise error
     if len(tokens) != count:
         raise ValueError(f"expected {count} numbers, found {len(tokens)} fields")
-    return parse_tokens(tokens, dtype)
+    return np.array([int(t) if dtype is np.int64 else float(t) for t in tokens], dtype=dtype)
 
 
-def first_bad(tokens: list[bytes], convert: type) -> int:
-    for i, token in enumerate(tokens):
-        try:
-            convert(token)
-        except ValueError:
-            return i
-    return -1
+def not_int64(values: np.ndarray) -> np.ndarray:
+    """Where ``values`` (any numeric dtype) are not integers that int64 holds (a float
+    index such as 0.9 or 1e300, a uint64 above 2**63 - 1)."""
+    bad: np.ndarray
+    if values.dtype.kind == "f":
+        with np.errstate(invalid="ignore"):  # NaN compares unequal: bad, as wanted
+            bad = ~((values == np.floor(values)) & (np.abs(values) < 2.0**63))
+    elif values.dtype == np.uint64:
+        bad = values > np.uint64(_INT64.max)
+    else:
+        bad = np.zeros(values.shape, dtype=bool)
+    return bad
 
 
 def csr(sizes: np.ndarray) -> np.ndarray:
@@ -201,17 +288,19 @@ class Rows:
         text = b"\n".join(ln for _, ln in rows)
         self.counts = token_counts(text, len(rows))
         self.first = csr(self.counts)[:-1]  # index of each row's first token
-        for dtype in (np.float64,) if floats else (np.int64, np.float64):
+        self.values = self._parse(text, (np.float64,) if floats else (np.int64, np.float64))
+
+    def _parse(self, text: bytes, dtypes: tuple[type, ...]) -> np.ndarray:
+        """The tokens as the first of ``dtypes`` that reads them all."""
+        for dtype in dtypes:
             try:
-                self.values = parse_text(text, int(self.counts.sum()), dtype)
-                break
-            except ValueError:
-                pass
-        else:
-            tokens = text.split()
-            j = first_bad(tokens, float)
-            row = int(np.searchsorted(np.cumsum(self.counts), j, side="right"))
-            raise error(path, self.where(row), f"cannot parse {tokens[j].decode()!r}")
+                return parse_text(text, int(self.counts.sum()), dtype)
+            except NumberError as e:
+                error = e
+                if e.too_large:  # an integer that int64 cannot hold is no float either
+                    break
+        row = int(np.searchsorted(np.cumsum(self.counts), error.index, side="right"))
+        raise InvalidInputError(f"{self.path}: {self.where(row)}: {error}")
 
     def where(self, k: int) -> str:
         return f"line {self.rows[k][0]}"
@@ -262,11 +351,11 @@ class Rows:
         return offsets, values.astype(np.int64)
 
     def _integers(self, values: np.ndarray, row: Callable[[int], int], what: str) -> None:
-        if values.dtype.kind == "f":
-            bad = np.flatnonzero(values != np.floor(values))
-            if bad.size:
-                k = row(int(bad[0]))
-                raise error(self.path, self.where(k), f"{what} must be an integer")
+        bad = np.flatnonzero(not_int64(values))
+        if bad.size:
+            j = int(bad[0])
+            raise error(self.path, self.where(row(j)),
+                        f"{what} must be an integer that int64 holds, got {values[j].item()!r}")
 
 
 def format_rows(columns: list[np.ndarray]) -> bytes:

@@ -14,14 +14,17 @@ import numpy as np
 
 from ._common import (
     Arrays,
+    NumberError,
+    bad_number,
     check_faces,
+    check_text,
     csr,
     error,
     face_of,
-    first_bad,
     line_of,
     normalize_text,
     parse_text,
+    shown,
     token_counts,
 )
 
@@ -34,6 +37,11 @@ _OBJ_F = re.compile(rb"^[ \t]*f(?=[ \t]|$)([^\n]*)", re.M)
 # A logical line continued by trailing backslashes over several physical lines.
 _OBJ_CONTINUED = re.compile(rb"^[^\n]*\\[ \t]*\n(?:[^\n]*\\[ \t]*\n)*[^\n]*", re.M)
 _OBJ_BACKSLASH_NEWLINE = re.compile(rb"\\[ \t]*\n")
+# The first field of a line that does not start with a keyword (every OBJ statement does),
+# searched in the text after a newline (a literal first: twice as fast as ^ with re.M).
+_OBJ_NOT_STATEMENT = re.compile(
+    rb"\n[ \t\x0b\x0c]*(?![A-Za-z_][A-Za-z0-9_]*(?:[ \t\x0b\x0c]|$))(\S+)", re.M
+)
 
 
 def _join_continued(m: re.Match[bytes]) -> bytes:
@@ -43,9 +51,15 @@ def _join_continued(m: re.Match[bytes]) -> bytes:
 
 
 def read_obj(path: str, data: bytes) -> Arrays:
+    check_text(path, data, "OBJ")
     data = normalize_text(data)  # a comment's trailing backslash goes with the comment
     if b"\\" in data:
         data = _OBJ_CONTINUED.sub(_join_continued, data)
+    stray = _OBJ_NOT_STATEMENT.search(b"\n" + data)
+    if stray:
+        raise error(path, f"line {line_of(data, stray.start())}",
+                    f"expected a statement (a keyword such as 'v' or 'f'), found "
+                    f"{shown(stray.group(1)[:40])}")
 
     def line_finder(pattern: re.Pattern[bytes]) -> Callable[[int], str]:
         def where(k: int) -> str:
@@ -64,10 +78,9 @@ def read_obj(path: str, data: bytes) -> Arrays:
         raise error(path, v_line(rows.index(b"")), "a vertex needs 3 coordinates")
     try:
         vertices = parse_text(b"\n".join(rows), 3 * n, np.float64).reshape(n, 3)
-    except ValueError:
-        k = next(k for k, row in enumerate(rows) if first_bad(row.split(), float) >= 0)
-        coords = rows[k].decode(errors="replace")
-        raise error(path, v_line(k), f"cannot parse vertex {k}: {coords!r}") from None
+    except NumberError as e:  # every row has 3 fields
+        k = e.index // 3
+        raise error(path, v_line(k), f"cannot parse vertex {k}: {shown(rows[k])}") from None
 
     lines = _OBJ_F.findall(data)
     text = b"\n".join(lines)
@@ -80,10 +93,11 @@ def read_obj(path: str, data: bytes) -> Arrays:
     except ValueError:
         for k, line in enumerate(lines):
             for entry in line.split():
-                if first_bad([entry.split(b"/")[0]], int) == 0:
-                    raise error(
-                        path, f_line(k), f"face {k}: bad vertex entry {entry.decode()!r}"
-                    ) from None
+                bad = bad_number([entry.split(b"/")[0]], np.int64)
+                if bad is not None:
+                    why = ": it does not fit a 64-bit integer" if bad.too_large else ""
+                    raise error(path, f_line(k),
+                                f"face {k}: bad vertex entry {shown(entry)}{why}") from None
         raise  # pragma: no cover
 
     zero = np.flatnonzero(indices == 0)

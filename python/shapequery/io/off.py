@@ -13,13 +13,16 @@ from ._common import (
     Lines,
     Rows,
     check_faces,
+    check_text,
     content_lines,
     csr,
     error,
     face_lines,
     format_rows,
     normalize_text,
-    parse_tokens,
+    parse_int,
+    parse_text,
+    shown,
 )
 
 __all__ = ["read_off", "write_off"]
@@ -28,6 +31,7 @@ _OFF_KEYWORD = re.compile(rb"^(ST)?(C)?(N)?(4)?(n)?OFF$")
 
 
 def read_off(path: str, data: bytes) -> Arrays:
+    check_text(path, data, "OFF")
     content = content_lines(normalize_text(data))
     if not content:
         raise error(path, "", "empty OFF file")
@@ -44,14 +48,12 @@ def read_off(path: str, data: bytes) -> Arrays:
             lineno, head, content = content[0][0], content[0][1].split(), content[1:]
     else:
         content = content[1:]
-    try:
-        nv, nf = int(head[0]), int(head[1])
-        if nv < 0 or nf < 0:
-            raise ValueError
-    except (ValueError, IndexError):
+    nv, nf = (parse_int(t) for t in (head + [b"", b""])[:2])
+    if nv is None or nf is None or nv < 0 or nf < 0:
         raise error(
-            path, f"line {lineno}", "expected the counts '<vertices> <faces> [<edges>]'"
-        ) from None
+            path, f"line {lineno}", "expected the counts '<vertices> <faces> [<edges>]', "
+            f"found {shown(b' '.join(head[:3]))}"
+        )
     try:
         return _read_off_lines(path, content, nv, nf)
     except LayoutError as e:
@@ -82,8 +84,10 @@ def _read_off_tokens(path: str, content: Lines, nv: int, nf: int) -> Arrays:
     """OFF as one token stream: 3 coordinates per vertex, then ``n i_1 .. i_n`` per face
     (indices not checked)."""
     tokens = [t for _, ln in content for t in ln.split()]
-    vertices = parse_tokens(tokens[: 3 * nv], np.float64).reshape(nv, 3)
-    rest = parse_tokens(tokens[3 * nv :], np.int64)
+    if len(tokens) < 3 * nv + 4 * nf:  # before allocating for the counts the header claims
+        raise ValueError("too few fields")
+    vertices = _parse_tokens(tokens[: 3 * nv], np.float64).reshape(nv, 3)
+    rest = _parse_tokens(tokens[3 * nv :], np.int64)
     sizes = np.empty(nf, dtype=np.int64)
     at = 0
     for k in range(nf):
@@ -95,6 +99,10 @@ def _read_off_tokens(path: str, content: Lines, nv: int, nf: int) -> Arrays:
     # face k's values follow its k + 1 length fields
     indices = rest[np.arange(offsets[-1]) + np.repeat(np.arange(1, nf + 1), sizes)]
     return vertices, offsets, indices
+
+
+def _parse_tokens(tokens: list[bytes], dtype: type) -> np.ndarray:
+    return parse_text(b" ".join(tokens), len(tokens), dtype)
 
 
 def write_off(path: str, vertices: np.ndarray, offsets: np.ndarray, indices: np.ndarray) -> None:

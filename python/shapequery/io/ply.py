@@ -25,8 +25,11 @@ from ._common import (
     csr,
     error,
     face_lines,
+    face_of,
     format_rows,
     line_of,
+    not_int64,
+    parse_int,
 )
 
 __all__ = ["check_int32", "ply_column", "read_ply", "write_ply"]
@@ -87,9 +90,11 @@ def _ply_header(path: str, data: bytes) -> tuple[str, list[_Element], int]:
                     raise ValueError
                 encoding = words[1]
             elif words[0] == "element":
-                elements.append(_Element(words[1], int(words[2]), lineno))
-                if elements[-1].count < 0:
-                    raise ValueError
+                count = parse_int(words[2].encode())
+                if count is None or count < 0 or len(words) != 3:
+                    raise ValueError("expected 'element <name> <count>', the count a decimal "
+                                     "integer in [0, 2**63)")
+                elements.append(_Element(words[1], count, lineno))
             elif words[0] == "property" and elements:
                 if words[1] == "list":
                     count_type, value_type = _PLY_TYPES[words[2]], _PLY_TYPES[words[3]]
@@ -100,8 +105,10 @@ def _ply_header(path: str, data: bytes) -> tuple[str, list[_Element], int]:
                     elements[-1].props.append((words[2], _PLY_TYPES[words[1]], None))
             else:
                 raise ValueError
-        except (ValueError, IndexError, KeyError):
-            raise error(path, f"header line {lineno}", f"cannot parse {line.strip()!r}") from None
+        except (ValueError, IndexError, KeyError) as e:
+            why = f": {e}" if isinstance(e, ValueError) and str(e) else ""
+            raise error(path, f"header line {lineno}",
+                        f"cannot parse {line.strip()!r}{why}") from None
     if encoding is None:
         raise error(path, "", "the PLY header has no 'format' line")
     return encoding, elements, end.end()
@@ -189,8 +196,16 @@ def _ply_binary(
     endian = "<" if encoding == "binary_little_endian" else ">"
     out: dict[str, Any] = {}
     for el in elements:
-        if el.count == 0:
+        if el.count == 0 or not el.props:  # rows of no bytes
             continue
+        # the smallest row (every list empty) times the count, before anything is allocated
+        smallest = sum(int((count_type or value_type)[1]) for _, value_type, count_type in el.props)
+        if el.count * smallest > len(data) - pos:
+            raise error(
+                path, f"element {el.name!r} row {(len(data) - pos) // smallest}",
+                f"the file is truncated: {el.count} rows of at least {smallest} bytes need "
+                f"{el.count * smallest} bytes, {len(data) - pos} are left",
+            )
 
         # 1. Rows all of the first row's layout (all triangles, say): one frombuffer.
         layout = _row_layout(path, data, pos, el, endian)
@@ -208,7 +223,7 @@ def _ply_binary(
             elif el is face:
                 values = rows[f"p{el.face_list()}"]
                 offsets = np.arange(el.count + 1, dtype=np.int64) * values.shape[1]
-                out["face"] = (offsets, values.astype(np.int64).reshape(-1))
+                out["face"] = (offsets, _indices(path, values.reshape(-1), offsets))
             continue
         if not el.lists:
             row = (len(data) - pos) // layout.itemsize
@@ -242,6 +257,8 @@ def _row_layout(path: str, data: bytes, pos: int, el: _Element, endian: str) -> 
         n = int(np.frombuffer(data, endian + count_type, 1, pos)[0])
         if n < 0:
             raise error(path, f"element {el.name!r} row 0", f"negative list length {n}")
+        if pos + int(count_type[1]) + n * int(value_type[1]) > len(data):
+            raise _truncated(path, data, el, 0)
         fields += [(f"n{i}", endian + count_type), (f"p{i}", endian + value_type, (n,))]
         pos += int(count_type[1]) + n * int(value_type[1])
     return np.dtype(fields)
@@ -323,8 +340,20 @@ def _ply_ragged(
         within = np.arange(offsets[-1]) - np.repeat(offsets[:-1], sizes)
         starts = np.repeat(np.asarray(list_start, dtype=np.int64), sizes)
         starts += within * np.dtype(value_type).itemsize
-        out["face"] = (offsets, _gather(data, starts, value_type).astype(np.int64))
+        out["face"] = (offsets, _indices(path, _gather(data, starts, value_type), offsets))
     return pos
+
+
+def _indices(path: str, values: np.ndarray, offsets: np.ndarray) -> np.ndarray:
+    """The face list's values as int64; an error for a value that is no such integer (a
+    float 0.9 must not become 0, a uint64 above 2**63 - 1 must not wrap)."""
+    bad = np.flatnonzero(not_int64(values))
+    if bad.size:
+        j = int(bad[0])
+        raise error(path, f"element 'face' row {face_of(offsets, j)}",
+                    f"a vertex index must be an integer that int64 holds, got "
+                    f"{values[j].item()!r}")
+    return values.astype(np.int64)
 
 
 def _gather(data: bytes, starts: np.ndarray, dtype: str) -> np.ndarray:

@@ -19,7 +19,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from ._common import Arrays, error, parse_text, token_counts
+from ._common import Arrays, NumberError, error, is_text, parse_text, shown, token_counts
 
 __all__ = ["read_stl"]
 
@@ -55,8 +55,8 @@ def _declared_triangles(data: bytes) -> int | None:
 
 def _binary_bytes(data: bytes) -> bool:
     """Whether ``data`` holds bytes that ASCII STL cannot (a binary file's header that
-    starts with 'solid')."""
-    return b"\0" in data or not data.isascii()
+    starts with 'solid'): anything but printable ASCII and whitespace."""
+    return not (data.isascii() and is_text(data))
 
 
 def _truncated_binary(path: str, data: bytes, declared: int, expected: int) -> Exception:
@@ -108,19 +108,11 @@ def _read_ascii(path: str, data: bytes) -> Arrays:
                     f"a vertex needs 3 coordinates, found {int(counts[k])}")
     try:
         corners = parse_text(joined, 3 * len(rows), np.float64).reshape(-1, 3)
-    except ValueError:
-        k = next(k for k, row in enumerate(rows) if _unparsable(row))
+    except NumberError as e:  # every row has 3 fields
+        k = e.index // 3
         raise error(path, f"line {int(vertex_lines[k])}",
-                    f"cannot parse vertex {rows[k].decode(errors='replace')!r}") from None
+                    f"cannot parse vertex {shown(rows[k])}") from None
     return _merge(path, corners, lambda corner: f"line {int(vertex_lines[corner])}")
-
-
-def _unparsable(row: bytes) -> bool:
-    try:
-        [float(t) for t in row.split()]
-    except ValueError:
-        return True
-    return False
 
 
 def _check_solids(path: str, words: np.ndarray, lines: np.ndarray) -> np.ndarray:
