@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import math
+import sys
 import time
 from collections.abc import Callable
+from decimal import Context, Decimal
 from functools import partial
 from typing import Any, TextIO
 
@@ -25,8 +28,59 @@ def _timed(fn: Callable[[], Any]) -> tuple[Any, float]:
     return result, time.perf_counter() - start
 
 
+class Units:
+    """The file's units of values computed on the mesh scaled by ``2**-exponent``.
+
+    The report works on the mesh scaled into [-1, 1] by a power of two, which is exact, so
+    that no query overflows or underflows at any scale (the volume of a tetrahedron with
+    coordinates of 1e-110 is 1e-330, below the smallest double) and every ratio is defined.
+    A value of dimension d (length 1, area 2, volume 3) is then printed as value *
+    2**(d * exponent), in decimal arithmetic where a double cannot hold it.
+    """
+
+    _DECIMAL = Context(prec=40)
+
+    def __init__(self, exponent: int) -> None:
+        self.exponent = exponent
+
+    def __call__(self, value: float, dimension: int, spec: str) -> str:
+        value, power = float(value), dimension * self.exponent
+        if not math.isfinite(value) or value == 0:
+            return format(value, spec)
+        try:
+            exact = math.ldexp(value, power)
+        except OverflowError:
+            exact = math.inf
+        if math.isfinite(exact) and abs(exact) >= sys.float_info.min:
+            return format(exact, spec)  # a double holds it (2**power is exact)
+        scaled = self._DECIMAL.multiply(Decimal(value), self._DECIMAL.power(Decimal(2), power))
+        # as a double's "g" would print it: mantissa digits (no trailing zeros), exponent
+        width, _, digits = spec.rstrip("g").partition(".")
+        exponent = scaled.adjusted()
+        mantissa = format(float(scaled.scaleb(-exponent)), f".{digits}g")
+        if mantissa.lstrip("-").startswith("10"):  # 9.99.. rounded up
+            exponent, mantissa = exponent + 1, format(float(mantissa) / 10, f".{digits}g")
+        return format(f"{mantissa}e{exponent:+03d}", f">{width or 0}")
+
+    def point(self, p: np.ndarray) -> str:
+        return "(" + ", ".join(self(x, 1, ".6g") for x in p) + ")"
+
+
+def scaled_mesh(mesh: Mesh) -> tuple[Mesh, Units]:
+    """``mesh`` scaled by a power of two into [-1, 1] (exactly), and its :class:`Units`."""
+    largest = float(np.abs(mesh.vertices).max()) if mesh.n_vertices else 0.0
+    exponent = math.frexp(largest)[1]  # largest * 2**-exponent in [0.5, 1)
+    vertices = np.ldexp(mesh.vertices, -exponent)
+    return Mesh.from_csr(vertices, mesh.offsets, mesh.indices), Units(exponent)
+
+
+def _ratio(a: float, b: float, spec: str) -> str:
+    return format(a / b, spec) if b else "undefined"
+
+
 def report(mesh: Mesh, name: str, out: TextIO) -> None:
     """Writes the report of ``mesh`` (called ``name``) to ``out``."""
+    mesh, units = scaled_mesh(mesh)
     timings: list[tuple[str, float]] = []
 
     def run(label: str, fn: Callable[[], Any]) -> Any:
@@ -38,7 +92,9 @@ def report(mesh: Mesh, name: str, out: TextIO) -> None:
     sizes, counts = np.unique(mesh.face_sizes, return_counts=True)
     w(f"shapequery report: {name}\n")
     w(f"  {mesh.n_vertices} vertices, {mesh.n_faces} faces")
-    w(" (sizes: " + ", ".join(f"{s}-gon x {c}" for s, c in zip(sizes, counts)) + ")\n\n")
+    w(" (sizes: " + ", ".join(f"{s}-gon x {c}" for s, c in zip(sizes, counts)) + ")\n")
+    w(f"  computed on the mesh scaled by 2**{-units.exponent} (exact); values in the file's "
+      "units, messages in the scaled mesh's\n\n")
 
     t = run("topology", lambda: topology(mesh))
     w("Topology\n")
@@ -66,8 +122,8 @@ def report(mesh: Mesh, name: str, out: TextIO) -> None:
     k = run(f"gaussian_curvature (area={area!r})", lambda: gaussian_curvature(mesh, area=area))
     finite = k[np.isfinite(k)]
     if finite.size:
-        w(f"  gaussian curvature ({area} areas) min {finite.min():.4g}, "
-          f"median {np.median(finite):.4g}, max {finite.max():.4g}\n")
+        w(f"  gaussian curvature ({area} areas) min {units(finite.min(), -2, '.4g')}, "
+          f"median {units(np.median(finite), -2, '.4g')}, max {units(finite.max(), -2, '.4g')}\n")
     w("\n")
 
     run("face_normals", lambda: face_normals(mesh))
@@ -78,7 +134,8 @@ def report(mesh: Mesh, name: str, out: TextIO) -> None:
         normals[weighting] = run(f"vertex_normals ({weighting})",
                                  partial(vertex_normals, mesh, weighting=weighting))
     w("Normals\n")
-    w(f"  surface area       {areas.sum():.10g} ({int((areas == 0).sum())} zero-area faces)\n")
+    w(f"  surface area       {units(areas.sum(), 2, '.10g')} ({int((areas == 0).sum())} "
+      "zero-area faces)\n")
     reference = normals["angle"]
     used = np.linalg.norm(reference, axis=1) > 0
     w(f"  zero vertex normals {int((~used).sum())}\n")
@@ -88,9 +145,9 @@ def report(mesh: Mesh, name: str, out: TextIO) -> None:
         w(f"  {weighting:<18} vs angle: mean {degrees.mean():.3f} deg, max {degrees.max():.3f} deg\n")
     w("\n")
 
-    _mass_section(mesh, w, run)
-    _bounding_volumes(mesh, run, w)
-    _diagrams_section(mesh, w, run)
+    _mass_section(mesh, w, run, units)
+    _bounding_volumes(mesh, run, w, units)
+    _diagrams_section(mesh, w, run, units)
     _medial_axis_section(mesh, w, run)
 
     w("Timings\n")
@@ -98,7 +155,8 @@ def report(mesh: Mesh, name: str, out: TextIO) -> None:
         w(f"  {label:<40} {seconds * 1e3:9.3f} ms\n")
 
 
-def _mass_section(mesh: Mesh, w: Callable[[str], Any], run: Callable[[str, Callable[[], Any]], Any]) -> None:
+def _mass_section(mesh: Mesh, w: Callable[[str], Any],
+                  run: Callable[[str, Callable[[], Any]], Any], units: Units) -> None:
     """Mass properties and the lecture's centroid comparison (true centroid vs average of
     vertices vs bounding-box centre, plus the surface and Monte Carlo centroids)."""
     w("Mass properties (Mirtich; density 1)\n")
@@ -119,15 +177,16 @@ def _mass_section(mesh: Mesh, w: Callable[[str], Any], run: Callable[[str, Calla
         else:
             w("  integrated anyway (closure='none'): NOT a solid's values\n")
 
-    def fmt(a: np.ndarray) -> str:
-        return "(" + ", ".join(f"{x:.6g}" for x in a) + ")"
+    def fmt(a: np.ndarray, dimension: int = 1) -> str:
+        return "(" + ", ".join(units(x, dimension, ".6g") for x in a) + ")"
 
-    w(f"  volume             {p.volume:.10g}{' (faces wound inward: inverted)' if p.inverted else ''}\n")
-    w(f"  surface area       {p.area:.10g}\n")
+    w(f"  volume             {units(p.volume, 3, '.10g')}"
+      f"{' (faces wound inward: inverted)' if p.inverted else ''}\n")
+    w(f"  surface area       {units(p.area, 2, '.10g')}\n")
     w(f"  center of mass     {fmt(p.center_of_mass)}\n")
-    w(f"  principal moments  {fmt(p.principal_moments)} (inertia about the centre of mass)\n")
+    w(f"  principal moments  {fmt(p.principal_moments, 5)} (inertia about the centre of mass)\n")
     for i, axis in enumerate(p.principal_axes):
-        w(f"  principal axis {i}   {fmt(axis)}\n")
+        w(f"  principal axis {i}   {fmt(axis, 0)}\n")
     w("\nCentroids (the lecture's methods; distance to the true centroid in units of the\n"
       "bounding-box diagonal)\n")
     lo, hi = mesh.vertices.min(axis=0), mesh.vertices.max(axis=0)
@@ -136,14 +195,19 @@ def _mass_section(mesh: Mesh, w: Callable[[str], Any], run: Callable[[str, Calla
     rows: list[tuple[str, np.ndarray, str]] = [
         ("volume (method 4)" + ("" if solid else ", not a solid"), true, ""),
         ("vertices (method 1)", run("centroid (vertices)", lambda: centroid(mesh, method="vertices")).point, ""),
-        ("surface (method 2)", run("centroid (surface)", lambda: centroid(mesh, method="surface")).point, ""),
-        ("bounding-box centre", (lo + hi) / 2, ""),
     ]
+    try:  # a surface of zero area has none
+        rows.append(("surface (method 2)", run("centroid (surface)",
+                                               lambda: centroid(mesh, method="surface")).point, ""))
+    except ShapeQueryError as exc:
+        w(f"  surface (method 2): {exc}\n")
+    rows.append(("bounding-box centre", (lo + hi) / 2, ""))
     if solid:
         try:
             mc = run("centroid (monte_carlo, 100000 samples)", lambda: centroid(mesh, method="monte_carlo"))
             rows.append(("Monte Carlo (method 3a)", mc.point,
-                         f"  +- {fmt(mc.standard_error)} (1 s.e., {mc.inside} of {mc.samples} inside)"))
+                         f"  +- {fmt(mc.standard_error)} (1 s.e., {mc.inside} of {mc.samples} "
+                         "inside)"))
         except ShapeQueryError as exc:
             w(f"  Monte Carlo: {exc}\n")
     for label, point, note in rows:
@@ -152,7 +216,7 @@ def _mass_section(mesh: Mesh, w: Callable[[str], Any], run: Callable[[str, Calla
 
 
 def _bounding_volumes(mesh: Mesh, run: Callable[[str, Callable[[], Any]], Any],
-                      w: Callable[[str], Any]) -> None:
+                      w: Callable[[str], Any], units: Units) -> None:
     """The hull of the vertices and every bounding volume, with its ratio to the hull."""
     from ._errors import DegenerateInputError
     from .bounds import (
@@ -174,7 +238,7 @@ def _bounding_volumes(mesh: Mesh, run: Callable[[str, Callable[[], Any]], Any],
         w(f"  convex hull        none: {exc}\n\n")
         return
     w(f"  convex hull        {len(hull.vertex_indices)} vertices, {len(hull.triangles)} triangles, "
-      f"volume {hull.volume:.10g}, area {hull.area:.10g}\n")
+      f"volume {units(hull.volume, 3, '.10g')}, area {units(hull.area, 2, '.10g')}\n")
     volumes: list[tuple[str, float]] = [
         ("aabb", run("aabb", lambda: aabb(mesh)).volume),
         ("sphere (centroid)", run("bounding_sphere (centroid)",
@@ -194,16 +258,17 @@ def _bounding_volumes(mesh: Mesh, run: Callable[[str, Callable[[], Any]], Any],
         ("cylinder (search)", run("bounding_cylinder", lambda: bounding_cylinder(mesh)).volume),
     ]
     w(f"  {'volume':<18} {'':>16}  / hull\n")
-    w(f"  {'convex hull':<18} {hull.volume:16.10g}  1.000\n")
+    w(f"  {'convex hull':<18} {units(hull.volume, 3, '16.10g')}  1.000\n")
     for label, volume in volumes:
-        w(f"  {label:<18} {volume:16.10g}  {volume / hull.volume:.3f}\n")
+        w(f"  {label:<18} {units(volume, 3, '16.10g')}  {_ratio(volume, hull.volume, '.3f')}\n")
 
 
 #: Above this many vertices the report skips clipping the Voronoi cells (seconds per 10^5).
 CLIP_MAX_POINTS = 200_000
 
 
-def _diagrams_section(mesh: Mesh, w: Callable[[str], Any], run: Callable[..., Any]) -> None:
+def _diagrams_section(mesh: Mesh, w: Callable[[str], Any], run: Callable[..., Any],
+                      units: Units) -> None:
     """Delaunay tetrahedralization of the vertices and the Voronoi diagram's summary."""
     points = mesh.vertices
     w("Delaunay tetrahedralization of the vertices\n")
@@ -232,8 +297,8 @@ def _diagrams_section(mesh: Mesh, w: Callable[[str], Any], run: Callable[..., An
                       lambda: voronoi(points, bounds=(lo, hi)))
         box = float(np.prod(hi - lo))
         total = float(clipped.cells.volumes.sum())
-        w(f"  clipped to the bounding box: volumes sum {total:.10g} of {box:.10g} "
-          f"(error {total - box:.3g})\n")
+        w(f"  clipped to the bounding box: volumes sum {units(total, 3, '.10g')} of "
+          f"{units(box, 3, '.10g')} (error {units(total - box, 3, '.3g')})\n")
     else:
         w(f"  (cells not clipped: more than {CLIP_MAX_POINTS} vertices)\n")
     w("\n")

@@ -3,13 +3,15 @@ section, with numbers that agree with an independent count."""
 
 from __future__ import annotations
 
+import io
 import re
+from decimal import Context, Decimal
 from pathlib import Path
 
 import numpy as np
 import pytest
 import shapequery as sq
-from conftest import data_path, load_data_mesh
+from conftest import data_path, load_data_mesh, tetrahedron
 from oracles import euler_characteristic, run_cli
 
 
@@ -139,3 +141,75 @@ def test_report_on_planar_vertices(tmp_path):
     assert result.returncode == 0, result.stderr
     assert "Delaunay tetrahedralization of the vertices\n  not defined:" in result.stdout
     assert "coplanar" in result.stdout
+
+
+# ------------------------------------------------ every scale (issue 15: ZeroDivisionError)
+# The regular tetrahedron of conftest (vertices (+-1, +-1, +-1) with an even number of
+# minus signs, edge a = 2 sqrt(2)) scaled by 2**k: volume a^3 / (6 sqrt(2)) = 8/3, area
+# sqrt(3) a^2 = 8 sqrt(3), inertia about any axis through the centre V a^2 / 20 = 16/15,
+# times 2**(3k), 2**(2k), 2**(5k). Exact decimal arithmetic for values no double holds.
+
+_CONTEXT = Context(prec=40)
+
+
+def _closed_form(value: str, k: int, dimension: int) -> Decimal:
+    return _CONTEXT.multiply(Decimal(value), _CONTEXT.power(Decimal(2), dimension * k))
+
+
+def _report_at(k: int, monkeypatch) -> str:
+    from shapequery import _report
+
+    monkeypatch.setattr(_report, "MEDIAL_SAMPLES", 400)  # the section's code, at less cost
+    vertices, faces = tetrahedron()
+    out = io.StringIO()
+    _report.report(sq.Mesh(np.ldexp(vertices, k), faces), f"tetrahedron * 2**{k}", out)
+    return out.getvalue()
+
+
+def _number(out: str, pattern: str) -> Decimal:
+    return Decimal(re.search(pattern, out).group(1))
+
+
+def _close(got: Decimal, want: Decimal) -> bool:
+    return abs(got - want) <= abs(want) * Decimal("1e-9")
+
+
+def _bounding_ratios(out: str) -> list[str]:
+    """The '/ hull' column of the bounding-volume table: the same at every scale."""
+    table = out.split("/ hull\n")[1].split("Delaunay")[0]
+    return [line.split()[-1] for line in table.splitlines()]
+
+
+# subnormal coordinates (2**-1070), a volume below the smallest double (2**-500), moments
+# above the largest (2**1020)
+@pytest.mark.parametrize("k", [-1070, -500, -120, 0, 20, 500, 1020])
+def test_report_on_the_tetrahedron_at_every_scale(k, monkeypatch):
+    out = _report_at(k, monkeypatch)
+    mass = out.split("Mass properties")[1]
+    assert _close(_number(mass, r"volume\s+(\S+)"), _closed_form("2.666666666666666666667", k, 3))
+    area = _closed_form(str(8 * Decimal(3).sqrt(_CONTEXT)), k, 2)
+    assert _close(_number(mass, r"surface area\s+(\S+)"), area)
+    assert _close(_number(out, r"Normals\n  surface area\s+(\S+)"), area)
+    moments = re.search(r"principal moments\s+\((\S+), (\S+), (\S+)\)", out).groups()
+    for m in moments:  # printed to 6 digits
+        want = _closed_form("1.066666666666666666667", k, 5)
+        assert abs(Decimal(m) - want) <= want * Decimal("1e-5")
+    hull = _number(out, r"convex hull\s+4 vertices, 4 triangles, volume (\S+),")
+    assert _close(hull, _closed_form("2.666666666666666666667", k, 3))
+    assert _bounding_ratios(out) == _bounding_ratios(_report_at(0, monkeypatch))
+    assert "sum (gauss_bonnet) 12.5663706144" in out
+
+
+def test_report_cli_on_a_tiny_tetrahedron(tmp_path):
+    # the issue's case through the command line: no traceback, exit status 0
+    vertices, faces = tetrahedron()
+    path = tmp_path / "tiny.off"
+    path.write_text(f"OFF\n4 4 0\n" + "".join(f"{x!r} {y!r} {z!r}\n" for x, y, z in
+                                              (vertices * 1e-110).tolist())
+                    + "".join(f"3 {a} {b} {c}\n" for a, b, c in faces))
+    result = run_cli("report", str(path))
+    assert result.returncode == 0, result.stderr
+    assert "Traceback" not in result.stderr
+    volume = _number(result.stdout.split("Mass properties")[1], r"volume\s+(\S+)")
+    want = Decimal(8) / 3 * Decimal("1e-110") ** 3
+    assert abs(volume - want) <= want * Decimal("1e-9")
