@@ -22,9 +22,8 @@ import meshio.ply
 import numpy as np
 import pytest
 import shapequery as sq
-from shapequery import InvalidInputError
-
 from conftest import DATA_DIRS, OUTSIDE_DIR, VENDORED_DIR, data_path
+from shapequery import InvalidInputError
 
 # From MANIFEST.md (checked against it by test_expected_matches_manifest):
 # file -> (V, F, face-size histogram). STL: V after merging equal positions.
@@ -873,7 +872,8 @@ def test_the_well_formed_templates_load(tmp_path):
     ("name", "data", "message"),
     [
         # not UTF-8 (was UnicodeDecodeError)
-        ("utf.off", TRI_OFF.replace(b"1 0 0", b"1 0 \xff"), r"utf\.off: line 4: cannot parse '\\xff'"),
+        ("utf.off", TRI_OFF.replace(b"1 0 0", b"1 0 \xff"),
+         r"utf\.off: line 4: cannot parse '\\xff'"),
         ("utf.off", TRI_OFF.replace(b"3 0 1 2", b"3 0 1 \xfe2"), r"line 6: cannot parse '\\xfe2'"),
         ("utf.obj", TRI_OBJ.replace(b"f 1 2 3", b"f 1 2 \xff"),
          r"utf\.obj: line 4: face 0: bad vertex entry '\\xff'"),
@@ -902,7 +902,8 @@ def test_the_well_formed_templates_load(tmp_path):
         # Python's number syntax is not the formats' (1_0 was read as 10)
         ("sep.obj", TRI_OBJ.replace(b"v 1 0 0", b"v 1_0 0 0"),
          r"sep\.obj: line 2: cannot parse vertex 1: '1_0 0 0'"),
-        ("sep.obj", TRI_OBJ.replace(b"f 1 2 3", b"f 1 2 3_0"), r"line 4: face 0: bad vertex entry '3_0'"),
+        ("sep.obj", TRI_OBJ.replace(b"f 1 2 3", b"f 1 2 3_0"),
+         r"line 4: face 0: bad vertex entry '3_0'"),
         ("sep.off", TRI_OFF.replace(b"1 0 0", b"1_0 0 0"), r"sep\.off: line 4: cannot parse '1_0'"),
         ("sep.off", TRI_OFF.replace(b"3 1 0", b"3 1_0 0"), r"line 2: expected the counts"),
         ("sep.off", TRI_OFF.replace(b"3 0 1 2", b"3 0 1 0_2"), r"line 6: cannot parse '0_2'"),

@@ -232,7 +232,8 @@ def _ply_binary(
         # 2. Lists of varying length: a Python loop finds where each row starts.
         pos = _ply_ragged(path, data, pos, el, vertex, face, endian, out)
     out.setdefault("vertex", np.empty((0, 3)))
-    out["vertex"] = out["vertex"].astype(np.float64)
+    with np.errstate(invalid="ignore"):  # a signalling NaN: reported as not finite
+        out["vertex"] = out["vertex"].astype(np.float64)
     return out
 
 

@@ -79,6 +79,12 @@ def load(path: PathLike, *, file_format: str | None = None) -> Mesh:
     fmt = resolve_format(file, file_format, SUPPORTED_FORMATS, "read")
     with open(file, "rb") as f:
         data = f.read()
+    return mesh_of_bytes(file, fmt, data)
+
+
+def mesh_of_bytes(file: str, fmt: str, data: bytes) -> Mesh:
+    """The mesh that the bytes ``data`` of a file in format ``fmt`` hold (what :func:`load`
+    returns; the fuzz harness calls it without a file)."""
     vertices, offsets, indices = _READERS[fmt](file, data)
     try:
         return Mesh.from_csr(vertices, offsets, indices)

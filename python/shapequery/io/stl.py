@@ -71,7 +71,8 @@ def _truncated_binary(path: str, data: bytes, declared: int, expected: int) -> E
 
 def _binary_corners(data: bytes, count: int) -> np.ndarray:
     records = np.frombuffer(data, _RECORD, count, _HEADER)
-    return records["corners"].astype(np.float64).reshape(-1, 3)
+    with np.errstate(invalid="ignore"):  # a signalling NaN: reported by _merge, not warned
+        return records["corners"].astype(np.float64).reshape(-1, 3)
 
 
 def _read_ascii(path: str, data: bytes) -> Arrays:
