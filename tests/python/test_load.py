@@ -1032,3 +1032,20 @@ def test_random_bytes_are_not_a_mesh(tmp_path, suffix, seed):
     data = np.random.default_rng(seed).bytes(1024)
     with pytest.raises(InvalidInputError, match=re.escape(f"r{suffix}: ")):
         sq.load(write(tmp_path, f"r{suffix}", data))
+
+
+SIGNALLING_NAN = struct.pack("<I", 0x7FA00000)  # float32; casting it to double warns
+
+
+def test_signalling_nan_coordinates_are_errors_not_warnings(tmp_path):
+    # found by the fuzz harness: a RuntimeWarning ("invalid value encountered in cast")
+    # before the error, an exception of its own under warnings-as-errors
+    assert np.isnan(np.frombuffer(SIGNALLING_NAN, "<f4")[0])
+    stl = bytearray(binary_stl(stl_triangles()))
+    stl[84 + 50 * 3 + 12 + 4 : 84 + 50 * 3 + 12 + 8] = SIGNALLING_NAN  # triangle 3, corner 0, y
+    with pytest.raises(InvalidInputError, match=r"n\.stl: corner 0 of triangle 3 is not finite"):
+        sq.load(write(tmp_path, "n.stl", bytes(stl)))
+    ply = binary_ply_header("int") + TRI_VERTICES[:16] + SIGNALLING_NAN + TRI_VERTICES[20:]
+    ply += struct.pack("<B3i", 3, 0, 1, 2)
+    with pytest.raises(InvalidInputError, match=r"n\.ply: vertices\[1\] is not finite"):
+        sq.load(write(tmp_path, "n.ply", ply))
