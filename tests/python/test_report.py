@@ -204,7 +204,7 @@ def test_report_cli_on_a_tiny_tetrahedron(tmp_path):
     # the case through the command line: no traceback, exit status 0
     vertices, faces = tetrahedron()
     path = tmp_path / "tiny.off"
-    path.write_text(f"OFF\n4 4 0\n" + "".join(f"{x!r} {y!r} {z!r}\n" for x, y, z in
+    path.write_text("OFF\n4 4 0\n" + "".join(f"{x!r} {y!r} {z!r}\n" for x, y, z in
                                               (vertices * 1e-110).tolist())
                     + "".join(f"3 {a} {b} {c}\n" for a, b, c in faces))
     result = run_cli("report", str(path))

@@ -2,7 +2,8 @@
 
 A face entry ``v/vt/vn`` contributes its position index; a negative index counts back
 from the last vertex defined before the face; a backslash at the end of a line
-continues it; ``#`` starts a comment. Other lines are skipped.
+continues it; ``#`` starts a comment. Lines of other keywords are skipped; a line that
+starts with no keyword (or a control character anywhere: a binary file) is an error.
 """
 
 from __future__ import annotations

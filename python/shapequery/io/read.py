@@ -58,11 +58,18 @@ def load(path: PathLike, *, file_format: str | None = None) -> Mesh:
 
     Notes
     -----
-    OBJ: only ``v`` and ``f`` lines are read. A face entry ``v/vt/vn`` contributes its
+    Numbers in the text formats are C's decimal numbers (``-1.5e3``, ``inf``, ``nan``),
+    not Python's: ``1_0``, hex and non-ASCII digits are errors, and an integer outside
+    int64 is an error naming it. Counts are checked against the file's length before
+    anything is allocated. A UTF-8 byte order mark and a DOS end-of-file mark are ignored;
+    OBJ and OFF files must be text (a control character is an error).
+    OBJ: only ``v`` and ``f`` lines are read; every line starts with a keyword (a line
+    that does not is an error). A face entry ``v/vt/vn`` contributes its
     position index; a negative index counts back from the last vertex defined before
     the face; a backslash at the end of a line continues it; ``#`` starts a comment.
     PLY: ascii and both binary encodings; the face list is ``vertex_indices`` (or
-    ``vertex_index``); other elements and properties are skipped. OFF: extra fields on
+    ``vertex_index``), whose values must be integers (a float list holding 0.9 is an
+    error); other elements and properties are skipped. OFF: extra fields on
     a line (colours, normals) are skipped.
 
     Examples
