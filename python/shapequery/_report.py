@@ -93,8 +93,10 @@ def report(mesh: Mesh, name: str, out: TextIO) -> None:
     w(f"shapequery report: {name}\n")
     w(f"  {mesh.n_vertices} vertices, {mesh.n_faces} faces")
     w(" (sizes: " + ", ".join(f"{s}-gon x {c}" for s, c in zip(sizes, counts)) + ")\n")
-    w(f"  computed on the mesh scaled by 2**{-units.exponent} (exact); values in the file's "
-      "units, messages in the scaled mesh's\n\n")
+    if units.exponent:
+        w(f"  computed on the mesh scaled by 2**{-units.exponent} (exact); values in the "
+          "file's units, messages in the scaled mesh's\n")
+    w("\n")
 
     t = run("topology", lambda: topology(mesh))
     w("Topology\n")
