@@ -88,6 +88,13 @@ def _encodings(fmt: str, vertices: np.ndarray, faces: list[list[int]], folder: P
         path = folder / f"piece.{fmt}"
         sq.save(path, mesh, encoding=encoding)  # type: ignore[arg-type]
         out.append(path.read_bytes())
+    if fmt == "ply":  # signed 64-bit list lengths after a scalar: the reader's other loop
+        header = ("ply\nformat binary_big_endian 1.0\n"
+                  f"element vertex {len(vertices)}\nproperty double x\nproperty double y\n"
+                  f"property double z\nelement face {len(faces)}\nproperty uchar flags\n"
+                  "property list int64 uint vertex_indices\nend_header\n")
+        rows = [struct.pack(f">Bq{len(f)}I", 1, len(f), *f) for f in faces]
+        out.append(header.encode() + vertices.astype(">f8").tobytes() + b"".join(rows))
     return out
 
 

@@ -1049,3 +1049,29 @@ def test_signalling_nan_coordinates_are_errors_not_warnings(tmp_path):
     ply += struct.pack("<B3i", 3, 0, 1, 2)
     with pytest.raises(InvalidInputError, match=r"n\.ply: vertices\[1\] is not finite"):
         sq.load(write(tmp_path, "n.ply", ply))
+
+
+@pytest.mark.parametrize("flags", [False, True], ids=["list-only", "scalar-then-list"])
+@pytest.mark.parametrize(
+    ("count_type", "code", "length", "message"),
+    [
+        ("uint64", "Q", 2**64 - 1, "the file is truncated"),  # was OverflowError
+        ("int64", "q", 2**63 - 1, "the file is truncated"),  # was "negative dimensions"
+        ("int64", "q", -(2**63), "negative list length"),  # was OverflowError
+        ("int64", "q", -5, "negative list length"),
+        ("char", "b", -1, "negative list length"),
+    ],
+)
+def test_binary_ply_list_lengths_beyond_the_file(tmp_path, flags, count_type, code, length,
+                                                 message):
+    # row 0 a triangle, row 1 the length under test, row 2 a triangle: the varying lengths
+    # take the row-by-row loop (one loop for a lone list, another after a scalar)
+    header = ("ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+              "property float y\nproperty float z\nelement face 3\n"
+              + ("property uchar flags\n" if flags else "")
+              + f"property list {count_type} int vertex_indices\nend_header\n").encode()
+    pre = b"\x01" if flags else b""
+    rows = [pre + struct.pack(f"<{code}3i", n, 0, 1, 2) for n in (3, length, 3)]
+    path = write(tmp_path, "l.ply", header + TRI_VERTICES + b"".join(rows))
+    with pytest.raises(InvalidInputError, match=r"l\.ply: element 'face' row 1: " + message):
+        sq.load(path)

@@ -287,9 +287,12 @@ def _ply_ragged(
                 n = unpack(data, pos + pre)[0]
                 add_start(pos + first)
                 add_len(n)
+                if n < 0:  # reported below; stepping back by it could leave the buffer
+                    break
                 pos += step + n * value_size
-        except struct.error:
+        except (struct.error, OverflowError):  # a row past the end (beyond ssize_t: Overflow)
             pass
+        _clamp_last(list_len, len(data))
         ends = np.asarray(list_start, np.int64) + np.asarray(list_len, np.int64) * value_size + post
     else:
         # (None, bytes, -1) for a run of scalars, (format, bytes, i) for a list
@@ -314,8 +317,10 @@ def _ply_ragged(
                         list_len.append(n)
                     pos += nbytes + max(n, 0) * size[i]
             row_start.append(pos)
-        except struct.error:
+        except (struct.error, OverflowError):  # a row past the end (beyond ssize_t: Overflow)
             pass
+        _clamp_last(list_len, len(data))
+        _clamp_last(row_start, len(data))
         ends = np.asarray(row_start[1:], dtype=np.int64)
     # the first row with a negative length, that does not fit, or whose length is cut off
     negative = np.flatnonzero(np.asarray(list_len, dtype=np.int64) < 0)
@@ -355,6 +360,14 @@ def _indices(path: str, values: np.ndarray, offsets: np.ndarray) -> np.ndarray:
                     f"a vertex index must be an integer that int64 holds, got "
                     f"{values[j].item()!r}")
     return values.astype(np.int64)
+
+
+def _clamp_last(values: list[int], size: int) -> None:
+    """A list length or position beyond the file (up to 2**64) stops the row loops at once,
+    so only the last one read can be; clamp it to just past the file so that int64 arrays
+    hold it and arithmetic on it cannot overflow (its row stays truncated)."""
+    if values and values[-1] > size:
+        values[-1] = size + 1
 
 
 def _gather(data: bytes, starts: np.ndarray, dtype: str) -> np.ndarray:
