@@ -121,16 +121,11 @@ _NUMBER: dict[type, re.Pattern[bytes]] = {
 _INT64 = np.iinfo(np.int64)
 
 
-def _byte_set(chars: bytes) -> np.ndarray:
-    table = np.zeros(256, dtype=bool)
-    table[np.frombuffer(chars + b" \t\n\r\x0b\x0c", dtype=np.uint8)] = True
-    return table
-
-
 # The bytes a text of such numbers holds: only such a text goes to numpy's C parser, whose
 # result then matches the syntax above exactly (a token it splits or stops in fails the count).
-_NUMBER_BYTES: dict[type, np.ndarray] = {np.float64: _byte_set(b"0123456789+-.eEnaiftyNAIFTY"),
-                 np.int64: _byte_set(b"0123456789+-")}  # fmt: skip
+_WHITESPACE = b" \t\n\r\x0b\x0c"
+_NUMBER_BYTES: dict[type, bytes] = {np.float64: b"0123456789+-.eEnaiftyNAIFTY" + _WHITESPACE,
+                 np.int64: b"0123456789+-" + _WHITESPACE}  # fmt: skip
 
 
 def shown(token: bytes) -> str:
@@ -198,7 +193,7 @@ def parse_text(text: bytes, count: int, dtype: type) -> np.ndarray:
     """
     if not count and not text.strip():
         return np.empty(0, dtype=dtype)
-    if _NUMBER_BYTES[dtype][np.frombuffer(text, dtype=np.uint8)].all():
+    if not text.translate(None, _NUMBER_BYTES[dtype]):
         values = _fromstring(text, dtype)
         # strtoll saturates: an extreme integer is checked token by token below
         if values is not None and values.size == count and (

@@ -223,7 +223,7 @@ def _ply_binary(
             elif el is face:
                 values = rows[f"p{el.face_list()}"]
                 offsets = np.arange(el.count + 1, dtype=np.int64) * values.shape[1]
-                out["face"] = (offsets, _indices(path, values.reshape(-1), offsets))
+                out["face"] = (offsets, _indices(path, values, offsets))
             continue
         if not el.lists:
             row = (len(data) - pos) // layout.itemsize
@@ -351,15 +351,16 @@ def _ply_ragged(
 
 
 def _indices(path: str, values: np.ndarray, offsets: np.ndarray) -> np.ndarray:
-    """The face list's values as int64; an error for a value that is no such integer (a
-    float 0.9 must not become 0, a uint64 above 2**63 - 1 must not wrap)."""
-    bad = np.flatnonzero(not_int64(values))
-    if bad.size:
-        j = int(bad[0])
-        raise error(path, f"element 'face' row {face_of(offsets, j)}",
-                    f"a vertex index must be an integer that int64 holds, got "
-                    f"{values[j].item()!r}")
-    return values.astype(np.int64)
+    """The face list's values (any shape) as flat int64; an error for a value that is no
+    such integer (a float 0.9 must not become 0, a uint64 above 2**63 - 1 must not wrap)."""
+    if values.dtype.kind == "f" or values.dtype == np.uint64:  # other integers all fit
+        bad = np.flatnonzero(not_int64(values))
+        if bad.size:
+            j = int(bad[0])
+            raise error(path, f"element 'face' row {face_of(offsets, j)}",
+                        f"a vertex index must be an integer that int64 holds, got "
+                        f"{values.reshape(-1)[j].item()!r}")
+    return values.astype(np.int64).reshape(-1)
 
 
 def _clamp_last(values: list[int], size: int) -> None:
