@@ -6,6 +6,9 @@ sizes) are checked by the core, which names the first offending element.
 
 from __future__ import annotations
 
+import math
+import numbers
+import os
 from collections.abc import Iterable
 from typing import Any
 
@@ -67,6 +70,35 @@ def index_array(value: Any, name: str, *, ndim: int | None = None) -> np.ndarray
         bad = int(np.argmax(array.reshape(-1) > np.iinfo(np.int64).max))
         raise InvalidInputError(f"{name} has an index too large for int64 at flat position {bad}")
     return _count_copy(value, np.ascontiguousarray(array, dtype=np.int64))
+
+
+def finite_rows(array: np.ndarray, name: str) -> None:
+    """InvalidInputError naming the first row of ``array`` with a NaN or an infinity."""
+    bad = np.flatnonzero(~np.isfinite(array).reshape(len(array), -1).all(axis=1))
+    if bad.size:
+        i = int(bad[0])
+        raise InvalidInputError(f"{name}[{i}] is not finite: {tuple(array[i].tolist())}")
+
+
+#: The largest radius accepted: its square, the power-diagram weight every ball query
+#: uses, is the largest finite float64 (the core's max_radius(), ~1.34e154).
+MAX_RADIUS = math.sqrt(np.finfo(np.float64).max)
+
+
+def radii_array(value: Any, name: str, *, count: int) -> np.ndarray:
+    """(count,) float64 radii under the core's one rule (check_radii): finite, >= 0, and
+    with a finite square; for the records that Python reads without the core."""
+    array = float_array(value, name, columns=None)
+    if array.shape != (count,):
+        raise InvalidInputError(f"{name} must have shape ({count},), got {tuple(array.shape)}")
+    with np.errstate(over="ignore", invalid="ignore"):
+        bad = np.flatnonzero(~(np.isfinite(array * array) & (array >= 0)))
+    if bad.size:
+        i = int(bad[0])
+        raise InvalidInputError(
+            f"{name}[{i}] must be finite and >= 0 with a finite square (the power weight), "
+            f"so at most {MAX_RADIUS!r}, got {array[i]!r}")
+    return array
 
 
 def faces_to_arrays(faces: Any, name: str = "faces") -> tuple[np.ndarray | None, np.ndarray]:
@@ -166,6 +198,78 @@ def integer(value: object, name: str, *, minimum: int = 0, below: int = 2**63) -
     if number >= below:
         raise InvalidInputError(f"{name} must be an integer < {_bound(below)}, got {number}")
     return number
+
+
+def real(value: object, name: str, *, minimum: float = -math.inf, maximum: float = math.inf,
+         open_minimum: bool = False, open_maximum: bool = False) -> float:
+    """A finite real number in the given interval (ends closed unless ``open_*``).
+
+    Strings, None, bools, complex numbers and arrays are refused, as are NaN,
+    infinities and integers too large for a float64.
+    """
+    number: float | None = None
+    if isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_)):
+        try:
+            number = float(value)
+        except OverflowError:  # an int beyond the float64 range
+            number = None
+    inside = number is not None and math.isfinite(number) and (
+        (number > minimum if open_minimum else number >= minimum)
+        and (number < maximum if open_maximum else number <= maximum))
+    if not inside:
+        raise InvalidInputError(f"{name} must be finite and "
+                                f"{_interval(minimum, maximum, open_minimum, open_maximum)}, "
+                                f"got {value!r}")
+    assert number is not None
+    return number
+
+
+def _interval(minimum: float, maximum: float, open_minimum: bool, open_maximum: bool) -> str:
+    if maximum == math.inf:
+        return "real" if minimum == -math.inf else f"{'>' if open_minimum else '>='} {minimum:g}"
+    if minimum == -math.inf:
+        return f"{'<' if open_maximum else '<='} {maximum:g}"
+    return (f"in {'(' if open_minimum else '['}{minimum:g}, "
+            f"{maximum:g}{')' if open_maximum else ']'}")
+
+
+def flag(value: object, name: str) -> bool:
+    """A bool (or numpy bool); anything else, even 0 or "no", is refused."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise InvalidInputError(f"{name} must be a bool, got {value!r}")
+    return bool(value)
+
+
+def _memory_bytes() -> int:
+    """This machine's physical memory (2**48, the x86-64 address space, where unknown)."""
+    try:
+        return int(os.sysconf("SC_PAGE_SIZE")) * int(os.sysconf("SC_PHYS_PAGES"))
+    except (AttributeError, OSError, ValueError):
+        return 2**48
+
+
+def _size(n: float) -> str:
+    units = ["bytes", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB", "ZiB", "YiB"]
+    k = 0
+    while n >= 1024 and k < len(units) - 1:
+        n, k = n / 1024, k + 1
+    return f"{n:.4g} {units[k]}"
+
+
+def allocation(value: int, name: str, *, bytes_each: int, what: str,
+               items: int | None = None) -> int:
+    """``value`` if its ``items`` (default ``value``) of ``bytes_each`` bytes fit in this
+    machine's memory, else an InvalidInputError giving the size the request would need,
+    raised before anything is allocated."""
+    n = value if items is None else items
+    need = n * bytes_each
+    have = _memory_bytes()
+    if need > have:
+        count = "" if items is None else f"{n} "
+        raise InvalidInputError(
+            f"{name} = {value} would need {_size(need)} for {count}{what} ({bytes_each} bytes "
+            f"each), more than this machine's {_size(have)} of memory")
+    return value
 
 
 #: Seeds go to the core as uint64 (mt19937_64), numpy's own range for SeedSequence entropy.

@@ -14,10 +14,10 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import _core
+from . import _core, _scale
 from ._errors import InvalidInputError
 from ._typing import BoolArray, BoxMethod, Float64Array, Int64Array, PointsLike, SphereMethod
-from ._validate import choice, float_array, points_array, points_of
+from ._validate import choice, float_array, points_array, points_of, real
 
 __all__ = [
     "AxisAlignedBox",
@@ -45,10 +45,7 @@ _BOX = {
 def _slack(tolerance: float | None, size: float) -> float:
     if tolerance is None:
         return 1e-12 * size
-    t = float(tolerance)
-    if not (t >= 0 and math.isfinite(t)):
-        raise InvalidInputError(f"tolerance must be finite and >= 0, got {tolerance!r}")
-    return t
+    return real(tolerance, "tolerance", minimum=0)
 
 
 def _vec(values: ArrayLike) -> Float64Array:
@@ -215,8 +212,17 @@ def bounding_sphere(points: PointsLike, *, method: SphereMethod = "ritter") -> B
     >>> round(s.radius, 6)
     1.013794
     """
-    ball = _core.bounding_sphere(points_of(points, "points"), choice(method, "method", _SPHERE))
-    return Ball(_vec(ball.center), float(ball.radius), np.zeros(0, dtype=np.int64))
+    array = points_of(points, "points")
+    k = _scale.exponent(array)
+    ball = _core.bounding_sphere(_scale.down(array, k), choice(method, "method", _SPHERE))
+    return _ball(ball.center, ball.radius, np.zeros(0, dtype=np.int64), k)
+
+
+def _ball(center: ArrayLike, radius: float, support: Int64Array, k: int) -> Ball:
+    # a ball computed on input scaled by 2**-k
+    radius = _scale.up(float(radius), k, "the radius", size=True)
+    return Ball(_vec(_scale.up(np.asarray(center, dtype=np.float64), k, "the centre")), radius,
+                support)
 
 
 def minimal_enclosing_ball(points: PointsLike, radii: ArrayLike | None = None) -> Ball:
@@ -254,13 +260,15 @@ def minimal_enclosing_ball(points: PointsLike, radii: ArrayLike | None = None) -
     """
     array = points_of(points, "points" if radii is None else "centers")
     if radii is None:
-        ball = _core.minimal_enclosing_ball(array)
+        k = _scale.exponent(array)
+        ball = _core.minimal_enclosing_ball(_scale.down(array, k))
     else:
         r = float_array(radii, "radii", columns=None)
         if r.ndim != 1:
             raise InvalidInputError(f"radii must have shape (n,), got {tuple(r.shape)}")
-        ball = _core.minimal_enclosing_ball_of_balls(array, r)
-    return Ball(_vec(ball.center), float(ball.radius), ball.support)
+        k = _scale.exponent(array, r)
+        ball = _core.minimal_enclosing_ball_of_balls(_scale.down(array, k), _scale.down(r, k))
+    return _ball(ball.center, ball.radius, ball.support, k)
 
 
 def minimal_enclosing_circle(points: ArrayLike) -> Circle:
@@ -278,8 +286,11 @@ def minimal_enclosing_circle(points: ArrayLike) -> Circle:
     >>> c.center.tolist(), c.radius
     ([2.0, 1.5], 2.5)
     """
-    circle = _core.minimal_enclosing_circle(points_array(points, "points", dims=(2,)))
-    return Circle(_vec(circle.center), float(circle.radius), circle.support)
+    array = points_array(points, "points", dims=(2,))
+    k = _scale.exponent(array)
+    circle = _core.minimal_enclosing_circle(_scale.down(array, k))
+    ball = _ball(circle.center, circle.radius, circle.support, k)
+    return Circle(ball.center, ball.radius, ball.support)
 
 
 def oriented_bounding_box(points: PointsLike, *, method: BoxMethod = "exact") -> OrientedBox:
@@ -334,10 +345,16 @@ def oriented_bounding_box(points: PointsLike, *, method: BoxMethod = "exact") ->
     >>> round(sq.oriented_bounding_box(tet).volume, 9)
     8.0
     """
-    box = _core.oriented_bounding_box(points_of(points, "points"), choice(method, "method", _BOX))
+    array = points_of(points, "points")
+    k = _scale.exponent(array)
+    box = _core.oriented_bounding_box(_scale.down(array, k), choice(method, "method", _BOX))
     axes = box.axes
     axes.flags.writeable = False
-    return OrientedBox(_vec(box.center), axes, _vec(box.extents), float(box.volume))
+    center = _scale.up(np.asarray(box.center, dtype=np.float64), k, "the box's centre")
+    extents = _scale.up(np.asarray(box.extents, dtype=np.float64), k, "the box's extents",
+                        size=True)
+    volume = _scale.up(float(box.volume), 3 * k, "the box's volume", size=True)
+    return OrientedBox(_vec(center), axes, _vec(extents), volume)
 
 
 def bounding_cylinder(points: PointsLike, axis: ArrayLike | None = None) -> Cylinder:
@@ -371,6 +388,10 @@ def bounding_cylinder(points: PointsLike, axis: ArrayLike | None = None) -> Cyli
             raise InvalidInputError(f"axis must have shape (3,), got {np.shape(axis)}")
         if not np.all(np.isfinite(a)) or not np.any(a):
             raise InvalidInputError(f"axis must be a finite, non-zero vector, got {a.tolist()}")
-        axis = [float(x) for x in a]
-    c = _core.bounding_cylinder(array, axis)
-    return Cylinder(_vec(c.center), _vec(c.axis), float(c.radius), float(c.height))
+        axis = [float(x) for x in _scale.down(a, _scale.exponent(a))]  # a direction
+    k = _scale.exponent(array)
+    c = _core.bounding_cylinder(_scale.down(array, k), axis)
+    radius = _scale.up(float(c.radius), k, "the cylinder's radius", size=True)
+    height = _scale.up(float(c.height), k, "the cylinder's height", size=True)
+    center = _scale.up(np.asarray(c.center, dtype=np.float64), k, "the cylinder's centre")
+    return Cylinder(_vec(center), _vec(c.axis), radius, height)

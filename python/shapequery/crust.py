@@ -28,12 +28,11 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _core
-from ._errors import InvalidInputError
 from ._mesh import Mesh
 from ._pole_labels import given_labels
 from ._shapes import SimplicialComplex
 from ._typing import Float64Array, Int8Array, Int64Array, MeshLike
-from ._validate import points_array, thread_count
+from ._validate import flag, points_array, real, thread_count
 from .poles import Poles, check_poles
 from .poles import poles as compute_poles
 
@@ -111,13 +110,8 @@ def _canonical_poles(
 
 
 def _check_options(deep_intersection: float, box_margin: float) -> tuple[float, float]:
-    deep = float(deep_intersection)
-    margin = float(box_margin)
-    if not -1.0 <= deep < 1.0:
-        raise InvalidInputError(f"deep_intersection must be in [-1, 1), got {deep_intersection!r}")
-    if not (np.isfinite(margin) and margin >= 0):
-        raise InvalidInputError(f"box_margin must be finite and >= 0, got {box_margin!r}")
-    return deep, margin
+    return (real(deep_intersection, "deep_intersection", minimum=-1, maximum=1, open_maximum=True),
+            real(box_margin, "box_margin", minimum=0))
 
 
 def _poles_of(p: Float64Array, poles: Poles | None, threads: int | None) -> Poles:
@@ -234,8 +228,7 @@ def power_crust(
     """
     p = points_array(points, "points")
     deep, margin = _check_options(deep_intersection, box_margin)
-    if not isinstance(merge_degenerate, (bool, np.bool_)):
-        raise InvalidInputError(f"merge_degenerate must be a bool, got {merge_degenerate!r}")
+    merge = flag(merge_degenerate, "merge_degenerate")
     pl = _poles_of(p, poles, threads)
     labels: Int8Array | None = None
     confidence: Float64Array | None = None
@@ -244,7 +237,7 @@ def power_crust(
         labels = np.ascontiguousarray(given[0], dtype=np.int8)
         confidence = given[1]
     d = _core.power_crust(p, *_canonical_poles(pl), labels, thread_count(threads), deep, margin,
-                          True, bool(merge_degenerate))
+                          True, merge)
     k = d.power_shape
     shape = SimplicialComplex(np.asarray(pl.centers), k.vertices, k.edges, k.triangles,
                               k.tetrahedra)

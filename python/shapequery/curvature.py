@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from . import _core
+from . import _core, _scale
 from ._mesh import as_mesh
 from ._typing import BoundaryRule, Float64Array, MeshLike, VertexArea
 from ._validate import choice
@@ -55,7 +55,8 @@ def angle_deficits(mesh: MeshLike, *, boundary: BoundaryRule = "gauss_bonnet") -
     True
     """
     rule = choice(boundary, "boundary", _BOUNDARY)
-    return _core.angle_deficits(*as_mesh(mesh)._core_args, rule)
+    m = as_mesh(mesh)
+    return _core.angle_deficits(*_scale.mesh_args(m, _scale.exponent(m.vertices)), rule)
 
 
 def vertex_areas(mesh: MeshLike, *, area: VertexArea = "voronoi") -> Float64Array:
@@ -79,7 +80,11 @@ def vertex_areas(mesh: MeshLike, *, area: VertexArea = "voronoi") -> Float64Arra
         ``area="voronoi"`` on a mesh with non-triangle faces.
     """
     a = choice(area, "area", _AREA)
-    return _core.vertex_areas(*as_mesh(mesh)._core_args, a)
+    m = as_mesh(mesh)
+    k = _scale.exponent(m.vertices)
+    areas: Float64Array = _scale.up(_core.vertex_areas(*_scale.mesh_args(m, k), a), 2 * k,
+                                    "a vertex area", size=True)
+    return areas
 
 
 def gaussian_curvature(
@@ -110,4 +115,9 @@ def gaussian_curvature(
     """
     a = choice(area, "area", _AREA)
     rule = choice(boundary, "boundary", _BOUNDARY)
-    return _core.gaussian_curvature(*as_mesh(mesh)._core_args, a, rule)
+    m = as_mesh(mesh)
+    k = _scale.exponent(m.vertices)
+    # NaN where the vertex area is zero, as documented; no inf from the scaling
+    curvature: Float64Array = _scale.up(
+        _core.gaussian_curvature(*_scale.mesh_args(m, k), a, rule), -2 * k)
+    return curvature

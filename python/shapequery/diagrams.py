@@ -23,7 +23,7 @@ from numpy.typing import ArrayLike
 from . import _core
 from ._errors import InvalidInputError
 from ._typing import BoolArray, Float64Array, Int64Array
-from ._validate import float_array, points_array, thread_count
+from ._validate import float_array, index_array, points_array, thread_count
 
 __all__ = [
     "ClippedCells",
@@ -117,7 +117,10 @@ class Triangulation:
         (m,) int64
         """
         q = points_array(queries, "queries", dims=(self.dim,))
-        return _core.locate(self.points, self.simplices, self.neighbors, q)
+        # canonical arrays even for a record made by hand (int32 simplices, say)
+        return _core.locate(points_array(self.points, "points", dims=(self.dim,)),
+                            index_array(self.simplices, "simplices", ndim=2),
+                            index_array(self.neighbors, "neighbors", ndim=2), q)
 
     #: Alias of :meth:`find_simplex` (CGAL's name).
     locate = find_simplex

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -9,11 +10,11 @@ from typing import cast
 
 from numpy.typing import ArrayLike
 
-from . import _core
+from . import _core, _scale
 from ._dask import is_dask_array, map_point_chunks
 from ._mesh import Mesh
 from ._typing import BoolArray, Float64Array, HullMethod, Int64Array, PointsLike
-from ._validate import choice, points_array, points_of
+from ._validate import choice, flag, index_array, points_array, points_of, real
 
 __all__ = ["ConvexHull", "convex_hull", "in_convex_hull"]
 
@@ -102,18 +103,23 @@ def convex_hull(
     """
     chosen = choice(method, "method", _METHOD)
     array = points_of(points, "points")
-    r = _core.convex_hull(array, chosen, bool(merge_coplanar))
+    k = _scale.exponent(array)
+    r = _core.convex_hull(_scale.down(array, k), chosen, flag(merge_coplanar, "merge_coplanar"))
     triangles = r.triangles
+    # the input rows themselves, not the scaled ones scaled back
+    vertices = array[r.vertex_indices] if k else r.vertices
     if merge_coplanar:
-        mesh = Mesh.from_csr(r.vertices, r.offsets, r.indices)
+        mesh = Mesh.from_csr(vertices, r.offsets, r.indices)
     else:
-        mesh = Mesh(r.vertices, triangles)
+        mesh = Mesh(vertices, triangles)
+    volume = _scale.up(float(r.volume), 3 * k, "the hull's volume", size=True)
+    area = _scale.up(float(r.area), 2 * k, "the hull's area", size=True)
     return ConvexHull(
         mesh=mesh,
         vertex_indices=r.vertex_indices,
         triangles=triangles,
-        volume=float(r.volume),
-        area=float(r.area),
+        volume=volume,
+        area=area,
     )
 
 
@@ -167,16 +173,26 @@ def in_convex_hull(
     >>> sq.in_convex_hull(tet, [[0.5, 0.5, 0.0], [0.5, 0.5, 1e-17]], exact=True).tolist()
     [True, False]
     """
-    hull = hull_or_points if isinstance(hull_or_points, ConvexHull) else convex_hull(hull_or_points)
     if is_dask_array(queries):
+        hull = hull_or_points if isinstance(hull_or_points, ConvexHull) else convex_hull(hull_or_points)
         # a dask.array.Array when the points are one (dask has no type stubs)
         return cast(BoolArray, map_point_chunks(in_convex_hull, hull, queries, "queries", np.bool_,
                                 tolerance=tolerance, exact=exact))
     q = points_array(queries, "queries")
-    v = hull.vertices
+    if isinstance(hull_or_points, ConvexHull):
+        # canonical arrays even for a record made by hand (int32 triangles, say)
+        v = points_array(hull_or_points.vertices, "hull.vertices")
+        triangles = index_array(hull_or_points.triangles, "hull.triangles", ndim=2)
+        k = _scale.exponent(v, q)
+        v = _scale.down(v, k)
+    else:  # the hull of the scaled points: its volume need not be representable
+        points = points_of(hull_or_points, "points")
+        k = _scale.exponent(points, q)
+        hull = convex_hull(_scale.down(points, k))
+        v, triangles = hull.vertices, hull.triangles
     if tolerance is None:
         tol = 1e-12 * float(np.linalg.norm(v.max(axis=0) - v.min(axis=0)))
-    else:
-        tol = float(tolerance)
-    out = _core.in_convex_hull(v, hull.triangles, q, tol, bool(exact))
+    else:  # a length, scaled with the points (to 0 where it is negligible beside them)
+        tol = math.ldexp(real(tolerance, "tolerance", minimum=0), -k)
+    out = _core.in_convex_hull(v, triangles, _scale.down(q, k), tol, flag(exact, "exact"))
     return out.view(np.bool_)

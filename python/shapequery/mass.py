@@ -8,11 +8,11 @@ from typing import Any, cast
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import _core
+from . import _core, _scale
 from ._mesh import as_mesh
 from ._dask import is_dask_array, map_point_chunks
 from ._typing import BoolArray, CentroidMethod, Closure, Float64Array, InsideMethod, MeshLike
-from ._validate import choice, integer, points_array, rng_seed
+from ._validate import allocation, choice, flag, integer, points_array, real, rng_seed
 
 __all__ = [
     "Centroid",
@@ -214,7 +214,8 @@ def mass_properties(
         from ._errors import InvalidInputError
 
         raise InvalidInputError(f"per_component must be a bool, got {per_component!r}")
-    d = _core.mass_properties(*m._core_args, float(density), c, bool(per_component))
+    d = _core.mass_properties(*m._core_args, real(density, "density", minimum=0, open_minimum=True),
+                              c, flag(per_component, "per_component"))
     total = MassProperties._from_core(d.total, density)
     components = (
         tuple(MassProperties._from_core(c, density) for c in d.components)
@@ -297,7 +298,8 @@ def centroid(
     m = as_mesh(mesh)
     code = choice(method, "method", _METHOD)
     c = choice(closure, "closure", _CLOSURE)
-    n_samples = integer(samples, "samples", minimum=1)
+    n_samples = allocation(integer(samples, "samples", minimum=1), "samples",
+                           bytes_each=25, what="Monte Carlo points")
     d = _core.centroid(*m._core_args, code, n_samples, rng_seed(seed), c)
     return Centroid(
         point=_readonly(d.point),
@@ -316,13 +318,7 @@ _INSIDE = {
 
 
 def _beta(beta: Any) -> float:
-    number = isinstance(beta, (int, float, np.integer, np.floating))
-    value = float(beta) if number else float("nan")
-    if isinstance(beta, (bool, np.bool_)) or not (np.isfinite(value) and value >= 0):
-        from ._errors import InvalidInputError
-
-        raise InvalidInputError(f"beta must be finite and non-negative, got {beta!r}")
-    return value
+    return real(beta, "beta", minimum=0)
 
 
 def contains(
@@ -389,7 +385,8 @@ def contains(
         # a dask.array.Array when the points are one (dask has no type stubs)
         return cast(BoolArray, map_point_chunks(contains, m, points, "points", np.bool_, method=method, beta=beta))
     p = points_array(points, "points")
-    inside = _core.contains(*m._core_args, p, code, _beta(beta))
+    k = _scale.exponent(m.vertices, p)
+    inside = _core.contains(*_scale.mesh_args(m, k), _scale.down(p, k), code, _beta(beta))
     return inside.view(np.bool_)
 
 
@@ -435,4 +432,5 @@ def winding_number(mesh: MeshLike, points: ArrayLike, *, beta: float = 2.0) -> F
         # a dask.array.Array when the points are one (dask has no type stubs)
         return cast(Float64Array, map_point_chunks(winding_number, m, points, "points", np.float64, beta=beta))
     p = points_array(points, "points")
-    return _core.winding_number(*m._core_args, p, _beta(beta))
+    k = _scale.exponent(m.vertices, p)
+    return _core.winding_number(*_scale.mesh_args(m, k), _scale.down(p, k), _beta(beta))

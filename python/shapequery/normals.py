@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from . import _core
+from . import _core, _scale
 from ._mesh import as_mesh
 from ._typing import Float64Array, MeshLike, Weighting
 from ._validate import choice
@@ -39,7 +39,8 @@ def face_normals(mesh: MeshLike) -> Float64Array:
     >>> sq.face_normals(([[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 1, 2]])).tolist()
     [[0.0, 0.0, 1.0]]
     """
-    return _core.face_normals(*as_mesh(mesh)._core_args)
+    m = as_mesh(mesh)
+    return _core.face_normals(*_scale.mesh_args(m, _scale.exponent(m.vertices)))
 
 
 def face_areas(mesh: MeshLike) -> Float64Array:
@@ -62,7 +63,11 @@ def face_areas(mesh: MeshLike) -> Float64Array:
     >>> sq.face_areas(([[0, 0, 0], [2, 0, 0], [2, 1, 0], [0, 1, 0]], [[0, 1, 2, 3]])).tolist()
     [2.0]
     """
-    return _core.face_areas(*as_mesh(mesh)._core_args)
+    m = as_mesh(mesh)
+    k = _scale.exponent(m.vertices)
+    areas: Float64Array = _scale.up(_core.face_areas(*_scale.mesh_args(m, k)), 2 * k,
+                                    "a face area", size=True)
+    return areas
 
 
 def vertex_normals(mesh: MeshLike, *, weighting: Weighting = "angle") -> Float64Array:
@@ -95,4 +100,5 @@ def vertex_normals(mesh: MeshLike, *, weighting: Weighting = "angle") -> Float64
     [0.0, 0.0, 1.0]
     """
     w = choice(weighting, "weighting", _WEIGHTING)
-    return _core.vertex_normals(*as_mesh(mesh)._core_args, w)
+    m = as_mesh(mesh)
+    return _core.vertex_normals(*_scale.mesh_args(m, _scale.exponent(m.vertices)), w)

@@ -14,17 +14,16 @@ are marked ``from_box``.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import _core
+from . import _core, _scale
 from ._errors import InvalidInputError
 from ._shapes import Balls
 from ._typing import BoolArray, Float64Array, Int64Array
-from ._validate import points_array, thread_count
+from ._validate import finite_rows, index_array, points_array, radii_array, real, thread_count
 
 __all__ = ["Poles", "check_poles", "poles"]
 
@@ -143,11 +142,11 @@ def poles(points: ArrayLike, *, threads: int | None = None,
     (True, True)
     """
     p = points_array(points, "points")
-    scale = float(box_scale)
-    if not math.isfinite(scale) or scale < 1:
-        raise InvalidInputError(f"box_scale must be a finite number >= 1, got {box_scale!r}")
-    d = _core.poles(p, thread_count(threads), scale)
-    return Poles(centers=d.centers, radii=d.radii, sample_poles=d.sample_poles,
+    scale = real(box_scale, "box_scale", minimum=1)
+    k = _scale.exponent(p)
+    d = _core.poles(_scale.down(p, k), thread_count(threads), scale)
+    centers, radii = _scale.up(d.centers, k, "a pole"), _scale.up(d.radii, k, "a polar radius", size=True)
+    return Poles(centers=centers, radii=radii, sample_poles=d.sample_poles,
                  from_box=d.from_box.view(np.bool_), points=p)
 
 
@@ -155,13 +154,29 @@ def check_poles(p: Float64Array, value: object) -> Poles:
     """``value`` if it is a Poles record of the samples ``p``, else InvalidInputError."""
     if not isinstance(value, Poles):
         raise InvalidInputError(f"poles must be a Poles record, got {type(value).__name__}")
-    if value.sample_poles.shape != (len(p), 2):
+    # A record may be made by hand: every array is checked as a query's input is.
+    centers = points_array(value.centers, "poles.centers")
+    finite_rows(centers, "poles.centers")
+    m = len(centers)
+    radii = radii_array(value.radii, "poles.radii", count=m)
+    sample_poles = index_array(value.sample_poles, "poles.sample_poles", ndim=2)
+    if sample_poles.shape[1:] != (2,) or len(sample_poles) != len(p):
         raise InvalidInputError(
-            f"poles are of {value.sample_poles.shape[0]} samples, but points has {len(p)} rows")
-    bad = np.flatnonzero(~np.isfinite(p).all(axis=1))
-    if bad.size:  # named before the comparison below, which NaN would fail
-        raise InvalidInputError(f"points[{int(bad[0])}] is not finite: {tuple(p[bad[0]])}")
+            f"poles are of {sample_poles.shape[0]} samples, but points has {len(p)} rows")
+    outside = np.flatnonzero(((sample_poles < 0) | (sample_poles >= m)).any(axis=1))
+    if outside.size:
+        i = int(outside[0])
+        raise InvalidInputError(f"poles.sample_poles[{i}] = {sample_poles[i].tolist()} is out of "
+                                f"range [0, {m})")
+    from_box = np.asarray(value.from_box)
+    if from_box.dtype != np.bool_ or from_box.shape != (m,):
+        raise InvalidInputError(f"poles.from_box must be a ({m},) bool array, got "
+                                f"{from_box.dtype} {from_box.shape}")
+    finite_rows(p, "points")  # named before the comparison below, which NaN would fail
     if value.points is not p and not np.array_equal(value.points, p):
         raise InvalidInputError("poles were computed for other points than these")
+    if any(a is not b for a, b in ((centers, value.centers), (radii, value.radii),
+                                   (sample_poles, value.sample_poles))):
+        return Poles(centers, radii, sample_poles, from_box, value.points)
     return value
 

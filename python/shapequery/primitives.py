@@ -6,7 +6,7 @@ import numpy as np
 
 from ._errors import InvalidInputError
 from ._mesh import Mesh
-from ._validate import integer
+from ._validate import allocation, integer, real
 
 __all__ = ["icosphere", "torus"]
 
@@ -37,8 +37,12 @@ def torus(
     Mesh
         major_segments * minor_segments vertices and quads, outward-oriented.
     """
-    integer(major_segments, "major_segments", minimum=3)
-    integer(minor_segments, "minor_segments", minimum=3)
+    major_segments = integer(major_segments, "major_segments", minimum=3)
+    minor_segments = integer(minor_segments, "minor_segments", minimum=3)
+    allocation(major_segments, "major_segments", items=major_segments * minor_segments,
+               bytes_each=56, what="vertices and quads")
+    major_radius = real(major_radius, "major_radius", minimum=0, open_minimum=True)
+    minor_radius = real(minor_radius, "minor_radius", minimum=0, open_minimum=True)
     if not 0 < minor_radius < major_radius:
         raise InvalidInputError(
             f"torus needs 0 < minor_radius < major_radius, got {minor_radius}, {major_radius}"
@@ -77,9 +81,12 @@ def icosphere(subdivisions: int = 3, radius: float = 1.0) -> Mesh:
     Mesh
         Outward-oriented, closed, genus 0.
     """
-    integer(subdivisions, "subdivisions", minimum=0)
-    if not (np.isfinite(radius) and radius > 0):
-        raise InvalidInputError(f"icosphere needs a finite radius > 0, got {radius}")
+    subdivisions = integer(subdivisions, "subdivisions", minimum=0)
+    # 20 * 4**s faces of 24 bytes and half as many vertices of 24 bytes; s capped so
+    # that the count stays a small int (4**64 faces fit nowhere anyway)
+    allocation(subdivisions, "subdivisions", items=20 * 4 ** min(subdivisions, 64),
+               bytes_each=36, what="faces and their vertices")
+    radius = real(radius, "radius", minimum=0, open_minimum=True)
     t = (1 + 5**0.5) / 2
     vertices = np.array(
         [[-1, t, 0], [1, t, 0], [-1, -t, 0], [1, -t, 0], [0, -1, t], [0, 1, t],

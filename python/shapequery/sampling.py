@@ -4,10 +4,10 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
-from . import _core
+from . import _core, _scale
 from ._mesh import as_mesh
 from ._typing import Float64Array, Int64Array, MeshLike
-from ._validate import integer, rng_seed
+from ._validate import allocation, integer, rng_seed
 
 __all__ = ["SurfaceSamples", "sample_surface"]
 
@@ -63,6 +63,8 @@ def sample_surface(mesh: MeshLike, count: int, *, seed: int = 0) -> SurfaceSampl
     True
     """
     m = as_mesh(mesh)
-    s = _core.sample_surface(*m._core_args, integer(count, "count"), rng_seed(seed))
-    return SurfaceSamples(s.points, s.face_index)
+    n = allocation(integer(count, "count"), "count", bytes_each=32, what="samples")
+    k = _scale.exponent(m.vertices)
+    s = _core.sample_surface(*_scale.mesh_args(m, k), n, rng_seed(seed))
+    return SurfaceSamples(_scale.up(s.points, k), s.face_index)
 

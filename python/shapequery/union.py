@@ -22,7 +22,15 @@ from ._dask import is_dask_array, map_point_chunks
 from ._errors import InvalidInputError
 from ._shapes import SimplicialComplex
 from ._typing import Float64Array, Int64Array
-from ._validate import choice, float_array, integer, points_array, rng_seed, thread_count
+from ._validate import (
+    allocation,
+    choice,
+    float_array,
+    integer,
+    points_array,
+    rng_seed,
+    thread_count,
+)
 
 __all__ = [
     "UnionBoundaryDistance",
@@ -34,6 +42,9 @@ __all__ = [
 ]
 
 VolumeMethod = Literal["exact", "monte_carlo"]
+#: Monte Carlo samples of union_volume stream (no memory per sample) but cost about a
+#: microsecond each per core: 2**32 is hours, so larger requests fail fast.
+MONTE_CARLO_SAMPLES = 2**32
 _METHOD = {
     "exact": _core.UnionVolumeMethod.exact,
     "monte_carlo": _core.UnionVolumeMethod.monte_carlo,
@@ -98,7 +109,10 @@ def union_volume(
         1 / (number of balls containing it), an unbiased estimate with a
         one-sigma ``standard_error``.
     samples : int
-        Monte Carlo only: number of points (>= 2).
+        Monte Carlo only: number of points, in ``[2, 2**32)``. The standard error
+        falls as ``1 / sqrt(samples)``, and ``2**32`` samples are already hours of
+        work (about a microsecond each per core); ``"exact"`` is both faster and
+        exact to rounding.
     seed : int
         Monte Carlo only: seed of the generator (same seed, same estimate).
     threads : int, optional
@@ -123,7 +137,8 @@ def union_volume(
     """
     m = choice(method, "method", _METHOD)
     c, r = _balls(centers, radii)
-    n_samples = integer(samples, "samples", minimum=2)
+    n_samples = integer(samples, "samples", minimum=2,
+                        below=MONTE_CARLO_SAMPLES if m == _METHOD["monte_carlo"] else 2**63)
     u = _core.union_volume(c, r, m, n_samples, rng_seed(seed), thread_count(threads))
     return UnionVolume(
         volume=float(u.volume),
@@ -242,9 +257,9 @@ def union_boundary_distance(
     """
     c, r = _balls(centers, radii)
     s = points_array(samples, "samples")
-    u = _core.union_boundary_distance(
-        c, r, s, integer(per_ball, "per_ball", minimum=1), rng_seed(seed)
-    )
+    n = integer(per_ball, "per_ball", minimum=1)
+    allocation(n, "per_ball", items=n * len(c), bytes_each=40, what="points on the spheres")
+    u = _core.union_boundary_distance(c, r, s, n, rng_seed(seed))
     return UnionBoundaryDistance(float(u.max), float(u.mean), u.points, u.ball, u.distances)
 
 

@@ -144,7 +144,7 @@ def test_bad_input():
     assert sq.contains((v, np.zeros((0, 3), dtype=np.int64)), [[0.5, 0.5, 0.5]]).tolist() == [False]
     with pytest.raises(sq.InvalidInputError, match="method must be one of"):
         sq.contains((v, f), [[0.5, 0.5, 0.5]], method="ray")  # type: ignore[arg-type]
-    with pytest.raises(sq.InvalidInputError, match="beta must be finite and non-negative"):
+    with pytest.raises(sq.InvalidInputError, match="beta must be finite and >= 0"):
         sq.contains((v, f), [[0.5, 0.5, 0.5]], method="winding_number", beta=-1)
     bad = v.copy()
     bad[0, 0] = np.inf

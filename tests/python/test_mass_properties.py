@@ -480,7 +480,7 @@ def test_bad_input():
         g[2, 1] = 8
         sq.mass_properties((v, g))
     for density in (0.0, -1.0, np.nan, np.inf):
-        with pytest.raises(sq.InvalidInputError, match="density must be finite and positive"):
+        with pytest.raises(sq.InvalidInputError, match="density must be finite and > 0"):
             sq.mass_properties((v, f), density=density)
     with pytest.raises(sq.InvalidInputError, match="closure must be one of"):
         sq.mass_properties((v, f), closure="watertight")  # type: ignore[arg-type]

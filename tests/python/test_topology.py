@@ -351,14 +351,14 @@ def test_relabelling_changes_nothing(seed, shape):
     ("call", "message"),
     [
         (lambda: sq.primitives.torus(1.0, 1.5), r"0 < minor_radius < major_radius"),
-        (lambda: sq.primitives.torus(1.0, 0.0), r"0 < minor_radius < major_radius"),
-        (lambda: sq.primitives.torus(float("nan"), 0.4), r"0 < minor_radius < major_radius"),
+        (lambda: sq.primitives.torus(1.0, 0.0), r"minor_radius must be finite and > 0, got 0.0"),
+        (lambda: sq.primitives.torus(float("nan"), 0.4), r"major_radius must be finite and > 0, got nan"),
         (lambda: sq.primitives.torus(major_segments=2), r"major_segments must be an integer >= 3"),
         (lambda: sq.primitives.torus(minor_segments=4.5), r"minor_segments must be an integer"),
         (lambda: sq.primitives.icosphere(-1), r"subdivisions must be an integer >= 0, got -1"),
         (lambda: sq.primitives.icosphere(True), r"subdivisions must be an integer"),
-        (lambda: sq.primitives.icosphere(2, radius=0.0), r"finite radius > 0, got 0.0"),
-        (lambda: sq.primitives.icosphere(2, radius=float("inf")), r"finite radius > 0, got inf"),
+        (lambda: sq.primitives.icosphere(2, radius=0.0), r"radius must be finite and > 0, got 0.0"),
+        (lambda: sq.primitives.icosphere(2, radius=float("inf")), r"radius must be finite and > 0, got inf"),
     ],
 )
 def test_primitives_refuse_bad_parameters(call, message):

@@ -48,25 +48,30 @@ def test_seed_range_is_uint64_everywhere(query: str) -> None:
 
 
 @pytest.mark.parametrize(
-    ("call", "name", "minimum"),
+    ("call", "name", "minimum", "below"),
     [
         # a cube fills its bounding box: one Monte Carlo sample is enough
-        (lambda n: sq.centroid(cube_quads(), method="monte_carlo", samples=n), "samples", 1),
-        (lambda n: sq.sample_surface(TORUS, n), "count", 0),
+        (lambda n: sq.centroid(cube_quads(), method="monte_carlo", samples=n), "samples", 1,
+         63),
+        (lambda n: sq.sample_surface(TORUS, n), "count", 0, 63),
+        # Monte Carlo samples stream, but 2**32 of them are hours of work
         (lambda n: sq.union_volume(CENTERS, RADII, method="monte_carlo", samples=n),
-         "samples", 2),
+         "samples", 2, 32),
+        (lambda n: sq.union_volume(CENTERS, RADII, samples=n), "samples", 2, 63),
         (lambda n: sq.union_boundary_distance(CENTERS, RADII, CENTERS, per_ball=n),
-         "per_ball", 1),
-        (lambda n: sq.primitives.torus(major_segments=n), "major_segments", 3),
-        (lambda n: sq.primitives.icosphere(n), "subdivisions", 0),
+         "per_ball", 1, 63),
+        (lambda n: sq.primitives.torus(major_segments=n), "major_segments", 3, 63),
+        (lambda n: sq.primitives.icosphere(n), "subdivisions", 0, 63),
     ],
 )
 def test_counts_are_int64_with_a_minimum(call: Callable[[Any], Any], name: str,
-                                         minimum: int) -> None:
+                                         minimum: int, below: int) -> None:
     call(minimum)
     call(np.int32(minimum))
-    with pytest.raises(sq.InvalidInputError, match=rf"^{name} must be an integer < 2\*\*63, got "):
-        call(2**63)
+    pattern = rf"^{name} must be an integer < 2\*\*{below}, got "
+    for n in (2**below, 2**63):
+        with pytest.raises(sq.InvalidInputError, match=pattern):
+            call(n)
     for n in (minimum - 1, float(minimum), True, None):
         with pytest.raises(sq.InvalidInputError, match=rf"^{name} must be an integer >= {minimum}"):
             call(n)

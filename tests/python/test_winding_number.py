@@ -95,7 +95,7 @@ def test_bad_input():
     with pytest.raises(sq.InvalidInputError, match=r"points\[0\] is not finite"):
         sq.winding_number((v, f), [[np.inf, 0, 0]])
     for beta in (-1, np.nan, "2"):
-        with pytest.raises(sq.InvalidInputError, match="beta must be finite and non-negative"):
+        with pytest.raises(sq.InvalidInputError, match="beta must be finite and >= 0"):
             sq.winding_number((v, f), [[0, 0, 0]], beta=beta)  # type: ignore[arg-type]
     assert sq.winding_number((v, np.zeros((0, 3), dtype=np.int64)), [[0, 0, 0]]).tolist() == [0.0]
     g = f.copy()
