@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 import numbers
 import os
+import sys
 from collections.abc import Iterable
 from typing import Any
 
@@ -290,6 +291,16 @@ def thread_count(threads: object) -> int:
     ):
         raise InvalidInputError(f"threads must be None or an integer >= 1, got {threads!r}")
     return int(threads)
+
+
+def progress_stream(value: object) -> Any:
+    """The stream a ``progress`` argument names: sys.stderr for True, None for False,
+    else the object itself if it has a ``write`` method."""
+    if isinstance(value, (bool, np.bool_)):
+        return sys.stderr if value else None
+    if callable(getattr(value, "write", None)):
+        return value
+    raise InvalidInputError(f"progress must be a bool or a text stream, got {value!r}")
 
 
 def points_of(value: Any, name: str) -> np.ndarray:

@@ -56,6 +56,7 @@ import numpy as np
 from ._errors import InvalidInputError
 from ._report import MEDIAL_NOISE, MEDIAL_SAMPLES
 from ._typing import BoxMethod
+from ._validate import progress_stream
 
 __all__ = [
     "DEFAULT_QUERIES", "QUERIES", "Progress", "TableWriter", "batch", "batch_rows", "columns",
@@ -480,7 +481,7 @@ def batch(
     rows: list[dict[str, Any]] = []
     if not files:
         return to_dataframe(rows, names)
-    stream = sys.stderr if progress is True else progress or None
+    stream = progress_stream(progress)
     meter = Progress(len(files), stream) if stream else None
     own_cluster = local_cluster(workers, memory_limit) if client is None else None
     own_client = None

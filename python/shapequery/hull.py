@@ -14,7 +14,7 @@ from . import _core, _scale
 from ._dask import is_dask_array, map_point_chunks
 from ._mesh import Mesh
 from ._typing import BoolArray, Float64Array, HullMethod, Int64Array, PointsLike
-from ._validate import choice, flag, index_array, points_array, points_of, real
+from ._validate import choice, finite_rows, flag, index_array, points_array, points_of, real
 
 __all__ = ["ConvexHull", "convex_hull", "in_convex_hull"]
 
@@ -186,7 +186,8 @@ def in_convex_hull(
         k = _scale.exponent(v, q)
         v = _scale.down(v, k)
     else:  # the hull of the scaled points: its volume need not be representable
-        points = points_of(hull_or_points, "points")
+        points = points_of(hull_or_points, "hull_or_points")
+        finite_rows(points, "hull_or_points")
         k = _scale.exponent(points, q)
         hull = convex_hull(_scale.down(points, k))
         v, triangles = hull.vertices, hull.triangles

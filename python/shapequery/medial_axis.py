@@ -8,7 +8,6 @@ the inner balls B_I -> their dual shape (the weighted alpha shape at alpha = 0).
 from __future__ import annotations
 
 import os
-import sys
 import threading
 import time
 from collections.abc import Callable, Iterator
@@ -23,7 +22,7 @@ from ._errors import DegenerateInputError
 from ._mesh import Mesh
 from ._shapes import Balls, SimplicialComplex
 from ._typing import Float64Array, Int8Array, MeshLike
-from ._validate import points_array
+from ._validate import points_array, progress_stream
 from .crust import power_crust
 from .io import save, save_balls, save_complex
 from .poles import Poles
@@ -182,11 +181,7 @@ def medial_axis(
     (0, 1)
     """
     samples = points_array(points, "points")
-    stream: TextIO | None = None
-    if progress is True:
-        stream = sys.stderr
-    elif progress:
-        stream = progress
+    stream: TextIO | None = progress_stream(progress)
     timings: dict[str, float] = {}
     stages = 4
 
