@@ -10,8 +10,10 @@ seed a uint64, threads a C int >= 1 or None); a bad value of a kind is refused.
 
 from __future__ import annotations
 
+import dataclasses
 import inspect
 import re
+import time
 from collections.abc import Callable
 from typing import Any
 
@@ -94,8 +96,8 @@ TABLE: dict[str, tuple[Call, dict[str, Any], dict[str, str]]] = {
     "gaussian_curvature": (sq.gaussian_curvature, {"mesh": SPHERE},
                            {"mesh": "mesh", "area": "choice", "boundary": "choice"}),
     "in_convex_hull": (sq.in_convex_hull, {"hull_or_points": CENTERS, "queries": CENTERS},
-                       {"hull_or_points": "points", "queries": "points", "tolerance": "optional_real",
-                        "exact": "flag"}),
+                       {"hull_or_points": "points", "queries": "points",
+                        "tolerance": "optional_real", "exact": "flag"}),
     "label_poles": (sq.label_poles, {"points": SAMPLES},
                     {"points": "points", "poles": "poles", "threads": "threads",
                      "deep_intersection": "real", "box_margin": "real"}),
@@ -206,3 +208,92 @@ def test_a_bad_value_is_refused_naming_the_parameter(name: str, parameter: str, 
     names = {parameter, "vertices", "faces"} if "mesh" in kind else {parameter}
     names |= ALIASES.get((name, parameter), set())
     assert any(re.search(rf"\b{re.escape(n)}\b", message) for n in names), message
+
+
+# Hand-made records: any integer dtype is taken as for a query's own arrays, and an
+# index out of range is an InvalidInputError naming the array, never an IndexError
+# or pybind11's TypeError. Oracle: the same record with int64 arrays.
+
+
+def test_records_with_int32_arrays_answer_as_with_int64() -> None:
+    hull = sq.convex_hull(G)
+    as32 = dataclasses.replace(hull, triangles=hull.triangles.astype(np.int32))
+    same = sq.in_convex_hull(hull, G * 0.9)
+    np.testing.assert_array_equal(sq.in_convex_hull(as32, G * 0.9), same)
+    np.testing.assert_array_equal(as32.contains(G * 0.9), same)
+    t = sq.delaunay(G)
+    t32 = dataclasses.replace(t, simplices=t.simplices.astype(np.int32),
+                              neighbors=t.neighbors.astype(np.int32))
+    np.testing.assert_array_equal(t32.find_simplex(G * 0.5), t.find_simplex(G * 0.5))
+    p32 = dataclasses.replace(POLES, sample_poles=POLES.sample_poles.astype(np.int32))
+    np.testing.assert_array_equal(sq.polar_balls(SAMPLES, normals=SAMPLES, poles=p32).labels,
+                                  sq.polar_balls(SAMPLES, normals=SAMPLES, poles=POLES).labels)
+
+
+def test_records_with_bad_arrays_are_refused_naming_the_array() -> None:
+    hull = sq.convex_hull(G)
+    bad_hull = dataclasses.replace(hull, triangles=hull.triangles.astype(np.float64))
+    with pytest.raises(sq.InvalidInputError, match=r"^hull\.triangles must have an integer dtype"):
+        sq.in_convex_hull(bad_hull, G)
+    t = sq.delaunay(G)
+    with pytest.raises(sq.InvalidInputError, match=r"^simplices must have an integer dtype"):
+        dataclasses.replace(t, simplices=t.simplices.astype(np.float64)).find_simplex(G)
+    m = len(POLES)
+    out_of_range = dataclasses.replace(POLES, sample_poles=POLES.sample_poles + m)
+    fractional = dataclasses.replace(POLES, sample_poles=POLES.sample_poles + 0.5)
+    huge = dataclasses.replace(POLES, radii=np.full(m, 1e155))
+    for call in (lambda p: sq.polar_balls(SAMPLES, normals=SAMPLES, poles=p),
+                 lambda p: sq.inner_balls(SAMPLES, normals=SAMPLES, poles=p),
+                 lambda p: sq.label_poles(SAMPLES, p),
+                 lambda p: sq.power_crust(SAMPLES, poles=p)):
+        with pytest.raises(sq.InvalidInputError,
+                           match=rf"^poles\.sample_poles\[0\] = \[\d+, \d+\] is out of range "
+                                 rf"\[0, {m}\)"):
+            call(out_of_range)
+        with pytest.raises(sq.InvalidInputError,
+                           match=r"^poles\.sample_poles must have an integer dtype"):
+            call(fractional)
+        with pytest.raises(sq.InvalidInputError,
+                           match=r"^poles\.radii\[0\] must be finite and >= 0 with a finite "
+                                 r"square"):
+            call(huge)
+
+
+# Requests that cannot fit fail at once with the size they would need (sample_surface
+# asked numpy's ValueError "cannot create std::vector larger than max_size()" before).
+
+
+@pytest.mark.parametrize(
+    ("call", "pattern"),
+    [
+        (lambda: sq.sample_surface(SPHERE, 2**62),
+         r"^count = 4611686018427387904 would need 128 EiB for samples \(32 bytes each\), "
+         r"more than this machine's [\d.]+ [KMGTP]iB of memory"),
+        (lambda: sq.centroid(SPHERE, method="monte_carlo", samples=2**60),
+         r"^samples = 1152921504606846976 would need 25 EiB for Monte Carlo points"),
+        (lambda: sq.union_boundary_distance(CENTERS, RADII, CENTERS, per_ball=2**60),
+         r"^per_ball = 1152921504606846976 would need 160 EiB for 4611686018427387904 points"),
+        (lambda: sq.primitives.icosphere(40), r"^subdivisions = 40 would need"),
+        (lambda: sq.primitives.icosphere(2**62), r"^subdivisions = 4611686018427387904 would need"),
+        (lambda: sq.primitives.torus(major_segments=2**31, minor_segments=2**31),
+         r"^major_segments = 2147483648 would need 224 EiB for 4611686018427387904 vertices"),
+    ],
+)
+def test_requests_beyond_memory_fail_fast_with_the_size(call: Callable[[], Any],
+                                                         pattern: str) -> None:
+    start = time.perf_counter()
+    with pytest.raises(sq.InvalidInputError, match=pattern):
+        call()
+    assert time.perf_counter() - start < 1.0
+
+
+def test_monte_carlo_union_volume_refuses_hours_of_samples_at_once() -> None:
+    # streamed, so no memory to run out of: 10**10 samples at ~1 us each is hours
+    start = time.perf_counter()
+    for samples in (10**10, 2**32):
+        with pytest.raises(sq.InvalidInputError, match=r"^samples must be an integer < 2\*\*32"):
+            sq.union_volume(CENTERS, RADII, method="monte_carlo", samples=samples)
+    assert time.perf_counter() - start < 1.0
+    # the exact method ignores samples, and the cap leaves ordinary requests alone
+    assert sq.union_volume(CENTERS, RADII, samples=10**10).method == "exact"
+    assert sq.union_volume(CENTERS, RADII, method="monte_carlo", samples=2**12).volume > 0
