@@ -46,7 +46,6 @@ import csv
 import glob
 import os
 import re
-import sys
 import time
 from collections.abc import Callable, Iterable, Iterator
 from typing import Any, Literal, TextIO
@@ -56,7 +55,7 @@ import numpy as np
 from ._errors import InvalidInputError
 from ._report import MEDIAL_NOISE, MEDIAL_SAMPLES
 from ._typing import BoxMethod
-from ._validate import progress_stream
+from ._validate import integer, progress_stream, real
 
 __all__ = [
     "DEFAULT_QUERIES", "QUERIES", "Progress", "TableWriter", "batch", "batch_rows", "columns",
@@ -126,13 +125,15 @@ def _query_names(queries: Iterable[str] | None) -> tuple[str, ...]:
         return DEFAULT_QUERIES
     if isinstance(queries, str):
         queries = [q.strip() for q in queries.split(",") if q.strip()]
-    chosen = list(dict.fromkeys(queries))
+    if not isinstance(queries, Iterable):
+        raise InvalidInputError(f"queries must be None, a string or query names, got {queries!r}")
+    chosen = list(queries)
     for q in chosen:
-        if q not in QUERIES:
+        if not isinstance(q, str) or q not in QUERIES:
             raise InvalidInputError(
                 f"queries: unknown query {q!r}; allowed: {', '.join(QUERIES)}"
             )
-    return tuple(q for q in QUERIES if q in chosen)  # table order
+    return tuple(q for q in QUERIES if q in set(chosen))  # table order
 
 
 def columns(queries: Iterable[str] | None = None) -> list[tuple[str, str]]:
@@ -145,7 +146,8 @@ def columns(queries: Iterable[str] | None = None) -> list[tuple[str, str]]:
 # --------------------------------------------------------------------------- input
 
 
-def find_mesh_files(inputs: str | os.PathLike[str] | Iterable[str | os.PathLike[str]]) -> list[str]:
+def find_mesh_files(inputs: str | os.PathLike[str] | Iterable[str | os.PathLike[str]], *,
+                    name: str = "inputs") -> list[str]:
     """Absolute paths of the mesh files named by ``inputs``, in order, each once.
 
     Each input is a file (taken whatever its extension), a folder (searched
@@ -158,8 +160,12 @@ def find_mesh_files(inputs: str | os.PathLike[str] | Iterable[str | os.PathLike[
     """
     if isinstance(inputs, (str, os.PathLike)):
         inputs = [inputs]
+    if not isinstance(inputs, Iterable):
+        raise InvalidInputError(f"{name} must be a path or paths, got {type(inputs).__name__}")
     found: dict[str, None] = {}
     for item in inputs:
+        if not isinstance(item, (str, bytes, os.PathLike)):
+            raise InvalidInputError(f"{name} must be paths, got {item!r}")
         text = os.fsdecode(os.fspath(item))
         if os.path.isdir(text):
             matches = [os.path.join(root, name)
@@ -170,9 +176,9 @@ def find_mesh_files(inputs: str | os.PathLike[str] | Iterable[str | os.PathLike[
         elif glob.has_magic(text):
             matches = [p for p in glob.glob(text, recursive=True) if os.path.isfile(p)]
             if not matches:
-                raise InvalidInputError(f"inputs: the pattern {text!r} matches no file")
+                raise InvalidInputError(f"{name}: the pattern {text!r} matches no file")
         else:
-            raise InvalidInputError(f"inputs: {text!r} is not a file, a folder or a glob pattern")
+            raise InvalidInputError(f"{name}: {text!r} is not a file, a folder or a glob pattern")
         for path in sorted(matches):
             found[os.path.abspath(path)] = None
     return list(found)
@@ -364,6 +370,22 @@ def local_cluster(workers: int | None = None, memory_limit: str | float | None =
                             env=env)
 
 
+def _check_cluster(workers: object, memory_limit: object) -> None:
+    if workers is not None:
+        integer(workers, "workers", minimum=1, below=2**31)
+    if isinstance(memory_limit, str) and memory_limit != "auto":
+        from dask.utils import parse_bytes
+
+        try:
+            parse_bytes(memory_limit)
+        except (ValueError, TypeError):
+            raise InvalidInputError(
+                f"memory_limit must be None, 'auto', a size such as '4GB' or a number of "
+                f"bytes, got {memory_limit!r}") from None
+    elif memory_limit is not None and not isinstance(memory_limit, str):
+        real(memory_limit, "memory_limit", minimum=0, open_minimum=True)
+
+
 def _check_obb_method(obb_method: str) -> None:
     from ._validate import choice
     from .bounds import _BOX
@@ -477,11 +499,15 @@ def batch(
     _require_extra()
     names = _query_names(queries)
     _check_obb_method(obb_method)  # before a cluster is started
-    files = find_mesh_files(paths)
+    stream = progress_stream(progress)
+    if client is None:
+        _check_cluster(workers, memory_limit)
+    elif not callable(getattr(client, "submit", None)):
+        raise InvalidInputError(f"client must be a distributed.Client, got {client!r}")
+    files = find_mesh_files(paths, name="paths")
     rows: list[dict[str, Any]] = []
     if not files:
         return to_dataframe(rows, names)
-    stream = progress_stream(progress)
     meter = Progress(len(files), stream) if stream else None
     own_cluster = local_cluster(workers, memory_limit) if client is None else None
     own_client = None

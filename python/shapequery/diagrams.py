@@ -23,7 +23,7 @@ from numpy.typing import ArrayLike
 from . import _core
 from ._errors import InvalidInputError
 from ._typing import BoolArray, Float64Array, Int64Array
-from ._validate import float_array, index_array, points_array, thread_count
+from ._validate import float_array, index_array, integer, points_array, thread_count
 
 __all__ = [
     "ClippedCells",
@@ -241,6 +241,7 @@ class ClippedCells:
 
     def faces(self, cell: int) -> list[Int64Array]:
         """The faces of one cell, each an array of indices into ``vertices``."""
+        cell = integer(cell, "cell", below=len(self.cell_face_offsets) - 1)
         first, last = self.cell_face_offsets[cell], self.cell_face_offsets[cell + 1]
         o = self.face_offsets
         return [self.face_vertices[o[f] : o[f + 1]] for f in range(first, last)]
@@ -297,10 +298,12 @@ class PowerDiagram:
 
     def cell(self, i: int) -> Int64Array:
         """Vertex indices of the cell of point ``i``."""
+        i = integer(i, "i", below=len(self.cell_offsets) - 1)
         return self.cell_vertices[self.cell_offsets[i] : self.cell_offsets[i + 1]]
 
     def ridge(self, r: int) -> Int64Array:
         """Vertex indices of ridge ``r`` (-1 first when it is unbounded)."""
+        r = integer(r, "r", below=len(self.ridge_offsets) - 1)
         return self.ridge_vertices[self.ridge_offsets[r] : self.ridge_offsets[r + 1]]
 
     @property

@@ -11,8 +11,18 @@ from numpy.typing import ArrayLike
 from . import _core, _scale
 from ._mesh import as_mesh
 from ._dask import is_dask_array, map_point_chunks
+from ._errors import InvalidInputError
 from ._typing import BoolArray, CentroidMethod, Closure, Float64Array, InsideMethod, MeshLike
-from ._validate import allocation, choice, flag, integer, points_array, real, rng_seed
+from ._validate import (
+    allocation,
+    choice,
+    flag,
+    float_array,
+    integer,
+    points_array,
+    real,
+    rng_seed,
+)
 
 __all__ = [
     "Centroid",
@@ -131,10 +141,10 @@ class MassProperties:
         ``I_p = I + mass * (|d|^2 E - d d^T)`` with ``d = center_of_mass - point``;
         ``inertia_about([0, 0, 0])`` is the tensor about the origin.
         """
-        p = points_array(np.asarray(point, dtype=np.float64).reshape(1, -1), "point")[0]
+        p = float_array(point, "point", columns=None)
+        if p.shape != (3,):
+            raise InvalidInputError(f"point must have shape (3,), got {p.shape}")
         if not np.all(np.isfinite(p)):
-            from ._errors import InvalidInputError
-
             raise InvalidInputError(f"point is not finite: {p.tolist()}")
         d = self.center_of_mass - p
         about: Float64Array = self.inertia + self.mass * (np.dot(d, d) * np.eye(3) - np.outer(d, d))
@@ -210,10 +220,6 @@ def mass_properties(
     """
     m = as_mesh(mesh)
     c = choice(closure, "closure", _CLOSURE)
-    if not isinstance(per_component, (bool, np.bool_)):
-        from ._errors import InvalidInputError
-
-        raise InvalidInputError(f"per_component must be a bool, got {per_component!r}")
     d = _core.mass_properties(*m._core_args, real(density, "density", minimum=0, open_minimum=True),
                               c, flag(per_component, "per_component"))
     total = MassProperties._from_core(d.total, density)

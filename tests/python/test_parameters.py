@@ -68,6 +68,11 @@ BAD: dict[str, list[Any]] = {
                 lambda v: np.ones(len(v) + 1)],
     "poles": ["abc", 5, HULL],
     "progress": ["yes", 5, 1.5],
+    "paths": [5, None, [5], ["/no/such/file"]],
+    "queries": ["no such query", 5, [[1]], [None]],
+    "client": ["abc", 5],
+    "workers": [0, -1, 2**31, 1.5, "2", True, float("nan")],
+    "memory_limit": ["lots", float("nan"), -1, 0, True, [1]],
 }
 
 
@@ -156,6 +161,10 @@ TABLE: dict[str, tuple[Call, dict[str, Any], dict[str, str]]] = {
                       {"points": "points", "mesh": "mesh"}),
     "winding_number": (sq.winding_number, {"mesh": SPHERE, "points": CENTERS},
                        {"mesh": "mesh", "points": "points", "beta": "real"}),
+    "batch": (sq.batch, {"paths": []},
+              {"paths": "paths", "queries": "queries", "obb_method": "choice",
+               "client": "client", "workers": "workers", "memory_limit": "memory_limit",
+               "progress": "progress"}),
     "primitives.torus": (sq.primitives.torus, {},
                          {"major_radius": "real", "minor_radius": "real",
                           "major_segments": "count", "minor_segments": "count"}),
@@ -163,9 +172,9 @@ TABLE: dict[str, tuple[Call, dict[str, Any], dict[str, str]]] = {
                              {"subdivisions": "count", "radius": "real"}),
 }
 
-# Public functions whose parameters are files, streams or cluster settings: their
-# own tests (test_load, test_save, test_batch) cover them.
-ELSEWHERE = {"as_mesh", "batch", "load", "save", "save_balls", "save_complex"}
+# Public functions whose parameters are files and formats: their own tests
+# (test_load, test_save, test_mesh) cover them.
+ELSEWHERE = {"as_mesh", "load", "save", "save_balls", "save_complex"}
 
 
 # documented other names: with radii, minimal_enclosing_ball's points are ball centres
