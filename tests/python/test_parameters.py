@@ -306,3 +306,31 @@ def test_monte_carlo_union_volume_refuses_hours_of_samples_at_once() -> None:
     # the exact method ignores samples, and the cap leaves ordinary requests alone
     assert sq.union_volume(CENTERS, RADII, samples=10**10).method == "exact"
     assert sq.union_volume(CENTERS, RADII, method="monte_carlo", samples=2**12).volume > 0
+
+
+# Methods of the records take the same checked arguments as the functions.
+VORONOI = sq.voronoi(G, bounds=([-4, -4, -4], [4, 4, 4]))
+CELLS = VORONOI.cells
+assert CELLS is not None
+METHODS: dict[str, tuple[Call, str, list[Any]]] = {
+    "PowerDiagram.cell": (VORONOI.cell, "i", [-1, len(G), "0", 1.5, None, 2**64]),
+    "PowerDiagram.ridge": (VORONOI.ridge, "r", [-1, len(VORONOI.ridge_points), "0", None]),
+    "ClippedCells.faces": (CELLS.faces, "cell", [-1, len(G), "0", None]),
+    "MassProperties.inertia_about": (sq.mass_properties(SPHERE).inertia_about, "point",
+                                     ["abc", None, [0, 0], [np.nan, 0, 0]]),
+    "Ball.contains": (lambda t: sq.minimal_enclosing_ball(G).contains(G, tolerance=t),
+                      "tolerance", ["abc", -1.0, float("nan"), 10**400]),
+    "OrientedBox.contains": (lambda t: sq.oriented_bounding_box(G, method="pca").contains(
+        G, tolerance=t), "tolerance", ["abc", -1.0, float("inf")]),
+    "ConvexHull.contains": (lambda e: HULL.contains(G, exact=e), "exact", ["yes", 1, None]),
+    "Triangulation.find_simplex": (sq.delaunay(G).find_simplex, "queries",
+                                   ["abc", None, [[np.nan, 0, 0]], [[0, 0]]]),
+}
+METHOD_CASES = [(name, i) for name, (_, _, bad) in METHODS.items() for i in range(len(bad))]
+
+
+@pytest.mark.parametrize(("name", "i"), METHOD_CASES, ids=[f"{n}-{i}" for n, i in METHOD_CASES])
+def test_record_methods_refuse_bad_arguments_naming_them(name: str, i: int) -> None:
+    method, parameter, bad = METHODS[name]
+    with pytest.raises(sq.InvalidInputError, match=rf"\b{parameter}\b"):
+        method(bad[i])
