@@ -1,6 +1,7 @@
 #include "shapequery/points.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -46,13 +47,24 @@ void check_balls(const BallsView& balls) {
   if (centers.dim != 3)
     throw InvalidInput("centers must have 3 columns, got " + std::to_string(centers.dim));
   check_length("radii", centers.n, "center", balls.radii.n);
-  if (centers.n > 0 && balls.radii.data == nullptr) throw InvalidInput("radii: null pointer");
-  for (index_t i = 0; i < centers.n; ++i)
-    if (!std::isfinite(balls.radii[i]) || balls.radii[i] < 0) {
-      std::ostringstream s;
-      s << "radii[" << i << "] must be finite and >= 0, got " << balls.radii[i];
-      throw InvalidInput(s.str());
-    }
+  check_radii(balls.radii.data, centers.n, "radii");
+}
+
+double max_radius() { return std::sqrt(std::numeric_limits<double>::max()); }
+
+void check_radii(const double* radii, index_t n, const char* name) {
+  if (n > 0 && radii == nullptr) throw InvalidInput(std::string(name) + ": null pointer");
+  const double limit = max_radius();
+  for (index_t i = 0; i < n; ++i) {
+    const double r = radii[i];
+    if (r >= 0 && std::isfinite(r * r)) continue;
+    std::ostringstream s;
+    s << name << '[' << i << "] must be finite and >= 0, got " << r
+      << "; its square is a power weight, so a radius is at most ";
+    s.precision(17);
+    s << limit;
+    throw InvalidInput(s.str());
+  }
 }
 
 }  // namespace shapequery

@@ -43,10 +43,8 @@ void check_input(const PointsView& samples, const PolesView& poles, const Labels
     const double* c = poles.centers + 3 * i;
     if (!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(c[2]))
       throw InvalidInput("poles.centers[" + std::to_string(i) + "] is not finite");
-    if (!std::isfinite(poles.radii[i]) || poles.radii[i] < 0)
-      throw InvalidInput("poles.radii[" + std::to_string(i) + "] must be finite and >= 0, got " +
-                         number(poles.radii[i]));
   }
+  check_radii(poles.radii, poles.n_poles, "poles.radii");
   for (index_t k = 0; k < 2 * samples.n; ++k) {
     const index_t p = poles.sample_poles[k];
     if (p < 0 || p >= poles.n_poles)

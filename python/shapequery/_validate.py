@@ -86,19 +86,21 @@ def finite_rows(array: np.ndarray, name: str) -> None:
 MAX_RADIUS = math.sqrt(np.finfo(np.float64).max)
 
 
-def radii_array(value: Any, name: str, *, count: int) -> np.ndarray:
+def radii_array(value: Any, name: str, *, count: int, per: str = "center") -> np.ndarray:
     """(count,) float64 radii under the core's one rule (check_radii): finite, >= 0, and
-    with a finite square; for the records that Python reads without the core."""
+    with a finite square; in the core's words (check_length, check_radii)."""
     array = float_array(value, name, columns=None)
     if array.shape != (count,):
-        raise InvalidInputError(f"{name} must have shape ({count},), got {tuple(array.shape)}")
+        got = f"{array.ndim} dimensions" if array.ndim != 1 else str(len(array))
+        raise InvalidInputError(f"{name} must have shape ({count},): one entry per {per}, "
+                                f"got {got}")
     with np.errstate(over="ignore", invalid="ignore"):
         bad = np.flatnonzero(~(np.isfinite(array * array) & (array >= 0)))
     if bad.size:
         i = int(bad[0])
         raise InvalidInputError(
-            f"{name}[{i}] must be finite and >= 0 with a finite square (the power weight), "
-            f"so at most {MAX_RADIUS!r}, got {array[i]!r}")
+            f"{name}[{i}] must be finite and >= 0, got {float(array[i])!r}; its square is a "
+            f"power weight, so a radius is at most {MAX_RADIUS!r}")
     return array
 
 

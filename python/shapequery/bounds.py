@@ -17,7 +17,7 @@ from numpy.typing import ArrayLike
 from . import _core, _scale
 from ._errors import InvalidInputError
 from ._typing import BoolArray, BoxMethod, Float64Array, Int64Array, PointsLike, SphereMethod
-from ._validate import choice, float_array, points_array, points_of, real
+from ._validate import choice, float_array, points_array, points_of, radii_array, real
 
 __all__ = [
     "AxisAlignedBox",
@@ -263,9 +263,8 @@ def minimal_enclosing_ball(points: PointsLike, radii: ArrayLike | None = None) -
         k = _scale.exponent(array)
         ball = _core.minimal_enclosing_ball(_scale.down(array, k))
     else:
-        r = float_array(radii, "radii", columns=None)
-        if r.ndim != 1:
-            raise InvalidInputError(f"radii must have shape (n,), got {tuple(r.shape)}")
+        # the rule of every ball query, though rescaling would cope with larger radii
+        r = radii_array(radii, "radii", count=len(array))
         k = _scale.exponent(array, r)
         ball = _core.minimal_enclosing_ball_of_balls(_scale.down(array, k), _scale.down(r, k))
     return _ball(ball.center, ball.radius, ball.support, k)

@@ -158,7 +158,7 @@ def check_poles(p: Float64Array, value: object) -> Poles:
     centers = points_array(value.centers, "poles.centers")
     finite_rows(centers, "poles.centers")
     m = len(centers)
-    radii = radii_array(value.radii, "poles.radii", count=m)
+    radii = radii_array(value.radii, "poles.radii", count=m, per="pole")
     sample_poles = index_array(value.sample_poles, "poles.sample_poles", ndim=2)
     if sample_poles.shape[1:] != (2,) or len(sample_poles) != len(p):
         raise InvalidInputError(

@@ -140,6 +140,9 @@ def union_volume(
     n_samples = integer(samples, "samples", minimum=2,
                         below=MONTE_CARLO_SAMPLES if m == _METHOD["monte_carlo"] else 2**63)
     u = _core.union_volume(c, r, m, n_samples, rng_seed(seed), thread_count(threads))
+    if not np.isfinite(u.volume):  # radii near 1e103 and up: r**3 overflows
+        raise InvalidInputError("the union's volume exceeds the float64 range (about 1.8e308); "
+                                "scale the balls down")
     return UnionVolume(
         volume=float(u.volume),
         standard_error=float(u.standard_error),

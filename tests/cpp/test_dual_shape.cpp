@@ -37,3 +37,15 @@ TEST_CASE("dual_shape: coplanar centres are degenerate", "[dual_shape]") {
   const std::vector<double> r{1, 1, 1, 1};
   CHECK_THROWS_AS(dual_shape(balls_view(c.data(), r.data(), 4)), DegenerateInput);
 }
+
+TEST_CASE("dual_shape: a finite radius whose square overflows is refused, not sent to GMP",
+          "[dual_shape]") {
+  // 1e155 squared is inf: as a power weight it reached GMP's exact fallback (SIGFPE)
+  const double s = 1.5 / std::sqrt(8.0);
+  const std::vector<double> c{s, s, s, s, -s, -s, -s, s, -s, -s, -s, s};
+  const std::vector<double> r{1, 1, 1e155, 1};
+  CHECK_THROWS_AS(dual_shape(balls_view(c.data(), r.data(), 4)), InvalidInput);
+  CHECK_THROWS_WITH(dual_shape(balls_view(c.data(), r.data(), 4)),
+                    Catch::StartsWith("radii[2] must be finite and >= 0, got 1e+155; its square "
+                                      "is a power weight"));
+}

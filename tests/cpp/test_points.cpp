@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -25,4 +26,22 @@ TEST_CASE("check_points names the argument and the offending row") {
   CHECK_THROWS_WITH(check_points(points_view(xyz.data(), 2, 3), "points", 4),
                     Catch::Contains("at least 4"));
   CHECK_THROWS_WITH(check_points(points_view(xyz.data(), 2, 4)), Catch::Contains("2 or 3"));
+}
+
+TEST_CASE("check_radii: one rule for every radius, checked after the squaring") {
+  const double top = max_radius();
+  CHECK(std::isfinite(top * top));  // the largest accepted radius squares to a finite weight
+  CHECK_FALSE(std::isfinite(std::nextafter(top, 2 * top) * std::nextafter(top, 2 * top)));
+  std::vector<double> r{0, 1, top};
+  CHECK_NOTHROW(check_radii(r.data(), 3, "radii"));
+  for (const double bad : {std::nextafter(top, 2 * top), 1e155, -1.0,
+                           std::numeric_limits<double>::infinity(),
+                           std::numeric_limits<double>::quiet_NaN()}) {
+    r[1] = bad;
+    CHECK_THROWS_AS(check_radii(r.data(), 3, "poles.radii"), InvalidInput);
+    CHECK_THROWS_WITH(check_radii(r.data(), 3, "poles.radii"),
+                      Catch::StartsWith("poles.radii[1] must be finite and >= 0, got ") &&
+                          Catch::EndsWith("; its square is a power weight, so a radius is at "
+                                          "most 1.3407807929942596e+154"));
+  }
 }

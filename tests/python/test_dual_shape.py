@@ -143,6 +143,25 @@ def test_degenerate_and_bad_input():
         sq.dual_shape(np.random.default_rng(0).random((10, 3)), -np.ones(10))
 
 
+@pytest.mark.parametrize("query", [sq.dual_shape, sq.union_volume, sq.minimal_enclosing_ball,
+                                   lambda c, r: sq.union_distance(c, r, c),
+                                   lambda c, r: sq.union_boundary_distance(c, r, c)])
+def test_radii_whose_square_overflows_are_refused_by_every_ball_query(query):
+    # 1e155 is finite, but its square (the power weight) is inf: in dual_shape it reached
+    # GMP (SIGFPE). One rule for every radius: the square must be a finite double.
+    centers = np.random.default_rng(0).random((10, 3))
+    radii = np.ones(10)
+    top = np.sqrt(np.finfo(np.float64).max)
+    with np.errstate(over="ignore"):
+        assert np.isfinite(top * top) and not np.isfinite(np.nextafter(top, np.inf) ** 2)
+    for bad in (1e155, np.nextafter(top, np.inf)):
+        radii[3] = bad
+        with pytest.raises(sq.InvalidInputError, match=r"^radii\[3\] must be finite and >= 0, "
+                           r"got [0-9.e+]+; its square is a power weight, so a radius is at "
+                           r"most 1\.3407807929942596e\+154$"):
+            query(centers, radii)
+
+
 @pytest.mark.parametrize("shape, chi", [("torus", 0), ("sphere", 1)])
 def test_dual_shape_of_inner_polar_balls_is_the_solid(shape, chi):
     # Amenta & Kolluri, Theorem 14: the dual shape of the inner polar balls of a dense

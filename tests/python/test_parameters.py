@@ -263,8 +263,8 @@ def test_records_with_bad_arrays_are_refused_naming_the_array() -> None:
                            match=r"^poles\.sample_poles must have an integer dtype"):
             call(fractional)
         with pytest.raises(sq.InvalidInputError,
-                           match=r"^poles\.radii\[0\] must be finite and >= 0 with a finite "
-                                 r"square"):
+                           match=r"^poles\.radii\[0\] must be finite and >= 0, got 1e\+155; "
+                                 r"its square is a power weight"):
             call(huge)
 
 

@@ -244,3 +244,15 @@ def test_bounds_and_far_offsets(seed, offset):
     assert ball(r).max() * (1 - 1e-12) <= u.volume <= ball(r).sum() * (1 + 1e-12)
     assert np.all(u.ball_volumes >= 0)
     assert u.volume == pytest.approx(sq.union_volume(c, r).volume, rel=1e-8)
+
+
+@pytest.mark.parametrize("method", ["exact", "monte_carlo"])
+def test_a_volume_beyond_float64_is_refused_not_inf(method):
+    # radii of 1e110 square to a finite power weight, but a ball's volume is ~4e330
+    centers = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1.0]]) * 1e110
+    with pytest.raises(sq.InvalidInputError, match=r"^the union's volume exceeds the float64"):
+        sq.union_volume(centers, np.full(4, 1e110), method=method, samples=100)
+    # the largest representable case still answers: one ball of radius 3e102
+    r = 3e102
+    v = sq.union_volume(centers[:1], [r], method=method, samples=100).volume
+    assert v == pytest.approx(4 / 3 * np.pi * r**3, rel=1e-12)

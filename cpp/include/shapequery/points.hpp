@@ -51,8 +51,17 @@ inline BallsView balls_view(const double* centers, const double* radii, index_t 
 /// values uses: "radii must have shape (4,): one entry per center, got 3".
 SHAPEQUERY_EXPORT void check_length(const char* name, index_t n, const char* per, index_t got);
 
+/// The largest radius accepted anywhere: its square, the ball's power-diagram
+/// weight, is the largest finite double (sqrt(DBL_MAX), about 1.34e154).
+SHAPEQUERY_EXPORT double max_radius();
+
+/// Throws InvalidInput naming the first radius (`name[i]`) that is negative, not
+/// finite, or whose square overflows (above max_radius()): one rule for every
+/// radius, checked after the squaring every power-diagram query does.
+SHAPEQUERY_EXPORT void check_radii(const double* radii, index_t n, const char* name);
+
 /// Throws InvalidInput unless the centres are finite 3-D points and the radii
-/// are one finite value >= 0 per centre (the first offending ball is named).
+/// are one value per centre that check_radii accepts (the first offending ball is named).
 SHAPEQUERY_EXPORT void check_balls(const BallsView& balls);
 
 }  // namespace shapequery
