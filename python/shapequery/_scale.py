@@ -31,7 +31,8 @@ def exponent(*arrays: np.ndarray) -> int:
     """k such that the arrays times 2**-k have their largest magnitude in [0.5, 1);
     0 when that magnitude is within [LOWEST, HIGHEST], zero or not finite (the core
     then names the non-finite element)."""
-    largest = max((float(np.max(np.abs(a))) for a in arrays if a.size), default=0.0)
+    # max and -min: two passes, no temporary |a| (these arrays can be large)
+    largest = max((max(float(a.max()), -float(a.min())) for a in arrays if a.size), default=0.0)
     if not np.isfinite(largest) or largest == 0 or LOWEST <= largest <= HIGHEST:
         return 0
     return int(np.frexp(largest)[1])
