@@ -194,12 +194,13 @@ def _bound(limit: int) -> str:
 def integer(value: object, name: str, *, minimum: int = 0, below: int = 2**63) -> int:
     """An integer in ``[minimum, below)``; counts go to the core as int64, hence 2**63."""
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
-        raise InvalidInputError(f"{name} must be an integer >= {minimum}, got {value!r}")
+        raise InvalidInputError(f"{name} must be an integer >= {minimum}, got {_shown(value)}")
     number = int(value)
     if number < minimum:
-        raise InvalidInputError(f"{name} must be an integer >= {minimum}, got {number}")
+        raise InvalidInputError(f"{name} must be an integer >= {minimum}, got {_shown(number)}")
     if number >= below:
-        raise InvalidInputError(f"{name} must be an integer < {_bound(below)}, got {number}")
+        raise InvalidInputError(
+            f"{name} must be an integer < {_bound(below)}, got {_shown(number)}")
     return number
 
 
@@ -216,15 +217,19 @@ def real(value: object, name: str, *, minimum: float = -math.inf, maximum: float
             number = float(value)
         except OverflowError:  # an int beyond the float64 range
             number = None
-    inside = number is not None and math.isfinite(number) and (
-        (number > minimum if open_minimum else number >= minimum)
-        and (number < maximum if open_maximum else number <= maximum))
-    if not inside:
-        raise InvalidInputError(f"{name} must be finite and "
-                                f"{_interval(minimum, maximum, open_minimum, open_maximum)}, "
-                                f"got {value!r}")
-    assert number is not None
-    return number
+    if number is not None and math.isfinite(number) and (
+            (number > minimum if open_minimum else number >= minimum)
+            and (number < maximum if open_maximum else number <= maximum)):
+        return number
+    raise InvalidInputError(f"{name} must be finite and "
+                            f"{_interval(minimum, maximum, open_minimum, open_maximum)}, "
+                            f"got {_shown(value)}")
+
+
+def _shown(value: object) -> str:
+    """repr, shortened: 10**400 is not worth 401 digits in a message."""
+    text = repr(value)
+    return text if len(text) <= 60 else f"{text[:28]}...{text[-28:]} ({len(text)} characters)"
 
 
 def _interval(minimum: float, maximum: float, open_minimum: bool, open_maximum: bool) -> str:
