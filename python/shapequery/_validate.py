@@ -75,7 +75,7 @@ def index_array(value: Any, name: str, *, ndim: int | None = None) -> np.ndarray
 
 def finite_rows(array: np.ndarray, name: str) -> None:
     """InvalidInputError naming the first row of ``array`` with a NaN or an infinity."""
-    bad = np.flatnonzero(~np.isfinite(array).reshape(len(array), -1).all(axis=1))
+    bad = np.flatnonzero(~np.isfinite(array).all(axis=tuple(range(1, array.ndim))))
     if bad.size:
         i = int(bad[0])
         raise InvalidInputError(f"{name}[{i}] is not finite: {tuple(array[i].tolist())}")

@@ -186,8 +186,8 @@ def in_convex_hull(
         k = _scale.exponent(v, q)
         v = _scale.down(v, k)
     else:  # the hull of the scaled points: its volume need not be representable
-        points = points_of(hull_or_points, "hull_or_points")
-        finite_rows(points, "hull_or_points")
+        points = points_of(hull_or_points, "points")  # convex_hull's word, as before
+        finite_rows(points, "points")
         k = _scale.exponent(points, q)
         hull = convex_hull(_scale.down(points, k))
         v, triangles = hull.vertices, hull.triangles

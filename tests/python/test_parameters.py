@@ -178,7 +178,9 @@ ELSEWHERE = {"as_mesh", "load", "save", "save_balls", "save_complex"}
 
 
 # documented other names: with radii, minimal_enclosing_ball's points are ball centres
-ALIASES = {("minimal_enclosing_ball", "points"): {"centers"}}
+# and in_convex_hull's hull_or_points, when points, are convex_hull's points
+ALIASES = {("minimal_enclosing_ball", "points"): {"centers"},
+           ("in_convex_hull", "hull_or_points"): {"points"}}
 
 
 def _public_functions() -> dict[str, Call]:
