@@ -174,7 +174,8 @@ def in_convex_hull(
     [True, False]
     """
     if is_dask_array(queries):
-        hull = hull_or_points if isinstance(hull_or_points, ConvexHull) else convex_hull(hull_or_points)
+        hull = (hull_or_points if isinstance(hull_or_points, ConvexHull)
+                else convex_hull(hull_or_points))
         # a dask.array.Array when the points are one (dask has no type stubs)
         return cast(BoolArray, map_point_chunks(in_convex_hull, hull, queries, "queries", np.bool_,
                                 tolerance=tolerance, exact=exact))
