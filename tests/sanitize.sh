@@ -48,8 +48,9 @@ for kind in "${kinds[@]}"; do
     ctest --test-dir "$build/address" --output-on-failure -j "$jobs"
     step "ASan + UBSan: Python smoke"
     # Leak detection stays off: the interpreter keeps its allocations to exit.
-    LD_PRELOAD="$(runtime libasan.so)" PYTHONPATH="$build/address/pkg" \
-      python -m pytest -q -p no:cacheprovider -p no:benchmark -p no:xdist \
+    # libstdc++ too: ASan's __cxa_throw interceptor needs it loaded at start-up.
+    LD_PRELOAD="$(runtime libasan.so) $(runtime libstdc++.so)" PYTHONPATH="$build/address/pkg" \
+      python -m pytest -q -p no:cacheprovider -p no:benchmark -p no:xdist --capture=sys \
       tests/python/test_mesh.py tests/python/test_topology.py tests/python/test_vertex_normals.py \
       tests/python/test_angle_deficits.py tests/python/test_mass_properties.py \
       tests/python/test_contains.py tests/python/test_winding_number.py \
@@ -62,16 +63,19 @@ for kind in "${kinds[@]}"; do
   thread)
     step "TSan build"
     build_tree thread "-fsanitize=thread"
-    # TBB is not instrumented: its own synchronisation is invisible to TSan.
-    printf 'called_from_lib:libtbb.so.12\ncalled_from_lib:libtbbmalloc.so.2\n' >"$build/thread/tsan.supp"
+    # TBB is not instrumented: the synchronisation of its tasks (CGAL's parallel
+    # sort and Delaunay) is invisible to TSan. Our own threads (parallel_for) are.
+    printf 'called_from_lib:libtbb.so.12\ncalled_from_lib:libtbbmalloc.so.2\nrace:tbb::detail::\n' \
+      >"$build/thread/tsan.supp"
     export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$build/thread/tsan.supp"
     # Four workers on any machine, so that every parallel path runs threaded.
     export SHAPEQUERY_NUM_THREADS=4
     step "TSan: C++ tests, 4 workers"
     "$build/thread/tests/cpp/shapequery_tests"
     step "TSan: tests/python/test_threads.py"
-    LD_PRELOAD="$(runtime libtsan.so)" PYTHONPATH="$build/thread/pkg" \
-      python -m pytest -q -p no:cacheprovider -p no:benchmark -p no:xdist tests/python/test_threads.py
+    LD_PRELOAD="$(runtime libtsan.so) $(runtime libstdc++.so)" PYTHONPATH="$build/thread/pkg" \
+      python -m pytest -q -p no:cacheprovider -p no:benchmark -p no:xdist --capture=sys \
+      tests/python/test_threads.py
     unset TSAN_OPTIONS SHAPEQUERY_NUM_THREADS
     ;;
   *) echo "unknown sanitizer: $kind (address or thread)"; exit 2 ;;
