@@ -61,6 +61,7 @@ set(SHAPEQUERY_SOURCES
   cpp/src/mass_properties.cpp
   cpp/src/contains.cpp
   cpp/src/centroid.cpp
+  cpp/src/convex_decomposition.cpp
   cpp/src/winding_number.cpp
   cpp/src/detail/hull3.cpp
   cpp/src/detail/min_ball.cpp
@@ -204,6 +205,7 @@ if(SHAPEQUERY_BUILD_PYTHON)
     cpp/bindings/bind_mass_properties.cpp
     cpp/bindings/bind_contains.cpp
     cpp/bindings/bind_centroid.cpp
+    cpp/bindings/bind_convex_decomposition.cpp
     cpp/bindings/bind_winding_number.cpp
     cpp/bindings/bind_convex_hull.cpp
     cpp/bindings/bind_in_convex_hull.cpp

@@ -8,7 +8,8 @@ void bind_centroid(py::module_& m) {
       .value("vertices", CentroidMethod::vertices)
       .value("surface", CentroidMethod::surface)
       .value("monte_carlo", CentroidMethod::monte_carlo)
-      .value("volume", CentroidMethod::volume);
+      .value("volume", CentroidMethod::volume)
+      .value("convex_decomposition", CentroidMethod::convex_decomposition);
   m.def(
       "centroid",
       [](const CArray<double>& vertices, const std::optional<CArray<std::int64_t>>& offsets,

@@ -14,6 +14,7 @@ void bind_topology(py::module_& m);
 void bind_mass_properties(py::module_& m);
 void bind_contains(py::module_& m);
 void bind_centroid(py::module_& m);
+void bind_convex_decomposition(py::module_& m);
 void bind_winding_number(py::module_& m);
 void bind_convex_hull(py::module_& m);
 void bind_in_convex_hull(py::module_& m);
@@ -49,6 +50,7 @@ PYBIND11_MODULE(_core, m, py::mod_gil_not_used()) {
   bind_mass_properties(m);
   bind_contains(m);
   bind_centroid(m);
+  bind_convex_decomposition(m);
   bind_winding_number(m);
   bind_convex_hull(m);
   bind_in_convex_hull(m);

@@ -7,6 +7,7 @@
 #include "shapequery/aabb.hpp"
 #include "shapequery/bounding_cylinder.hpp"
 #include "shapequery/centroid.hpp"
+#include "shapequery/convex_decomposition.hpp"
 #include "shapequery/convex_hull.hpp"
 #include "shapequery/mass_properties.hpp"
 #include "shapequery/minimal_enclosing_ball.hpp"
@@ -78,6 +79,17 @@ void bind_records(py::module_& m) {
       .array("standard_error", &Centroid::standard_error)
       .value("samples", &Centroid::samples)
       .value("inside", &Centroid::inside);
+  RecordClass<ConvexDecomposition>(m, "ConvexDecomposition")
+      .matrix("vertices", &ConvexDecomposition::vertices)
+      .matrix("triangles", &ConvexDecomposition::triangles)
+      .vector("vertex_offsets", &ConvexDecomposition::vertex_offsets)
+      .vector("triangle_offsets", &ConvexDecomposition::triangle_offsets)
+      .vector("volumes", &ConvexDecomposition::volumes)
+      .matrix("centers", &ConvexDecomposition::centers)
+      .matrix("surface_centers", &ConvexDecomposition::surface_centers)
+      .array("center", &ConvexDecomposition::center)
+      .array("surface_center", &ConvexDecomposition::surface_center)
+      .value("volume", &ConvexDecomposition::volume);
   RecordClass<Topology>(m, "Topology")
       .value("vertices", &Topology::vertices)
       .value("edges", &Topology::edges)

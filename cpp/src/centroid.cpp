@@ -10,6 +10,7 @@
 #include "detail/inside_test.hpp"
 #include "detail/mass_integrals.hpp"
 #include "detail/parallel.hpp"
+#include "shapequery/convex_decomposition.hpp"
 #include "shapequery/error.hpp"
 #include "shapequery/mesh.hpp"
 
@@ -47,6 +48,9 @@ Centroid centroid(const MeshView& mesh, const CentroidOptions& options) {
       c.point = r.total.center_of_mass;
       return c;
     }
+    case CentroidMethod::convex_decomposition:
+      c.point = convex_decomposition(mesh).center;
+      return c;
     case CentroidMethod::monte_carlo: {
       if (options.samples < 1)
         throw InvalidInput("samples must be at least 1, got " + std::to_string(options.samples));

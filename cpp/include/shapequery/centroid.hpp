@@ -16,6 +16,9 @@ enum class CentroidMethod {
   surface,      ///< method 2: the area-weighted mean of the faces' centroids
   monte_carlo,  ///< method 3a: the mean of random points of the bounding box inside the solid
   volume,       ///< method 4: the centre of mass of the solid (mass_properties)
+  /// method 3b: the volume-weighted mean of the exact centres of convex pieces
+  /// (convex_decomposition; exact, and costly)
+  convex_decomposition,
 };
 
 struct CentroidOptions {
@@ -39,7 +42,8 @@ struct Centroid {
 
 /// @throws InvalidInput for a bad mesh or option; DegenerateInput when the
 ///         method's weights vanish (no vertices, zero area, zero volume, no
-///         sample inside); NotClosed for volume and monte_carlo on an open mesh
+///         sample inside); NotClosed for volume, monte_carlo and
+///         convex_decomposition on an open mesh; what convex_decomposition throws
 SHAPEQUERY_EXPORT Centroid centroid(const MeshView& mesh, const CentroidOptions& options = {});
 
 }  // namespace shapequery

@@ -12,6 +12,7 @@
 #include "shapequery/mass_properties.hpp"
 #include "shapequery/bounding_cylinder.hpp"
 #include "shapequery/bounding_sphere.hpp"
+#include "shapequery/convex_decomposition.hpp"
 #include "shapequery/convex_hull.hpp"
 #include "shapequery/in_convex_hull.hpp"
 #include "shapequery/mesh.hpp"

@@ -1,0 +1,17 @@
+#include "common.hpp"
+#include "shapequery/convex_decomposition.hpp"
+
+namespace shapequery::bindings {
+
+void bind_convex_decomposition(py::module_& m) {
+  m.def(
+      "convex_decomposition",
+      [](const CArray<double>& vertices, const std::optional<CArray<std::int64_t>>& offsets,
+         const CArray<std::int64_t>& indices) {
+        const MeshView mesh = as_mesh_view(vertices, offsets, indices);
+        return without_gil([&] { return convex_decomposition(mesh); });
+      },
+      SHAPEQUERY_MESH_ARGS);
+}
+
+}  // namespace shapequery::bindings
