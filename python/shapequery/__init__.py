@@ -45,7 +45,16 @@ from .diagrams import (
 )
 from .hull import ConvexHull, convex_hull, in_convex_hull
 from .io import load, save, save_balls, save_complex
-from .mass import Centroid, MassProperties, centroid, contains, mass_properties, winding_number
+from .mass import (
+    Centroid,
+    ConvexDecomposition,
+    MassProperties,
+    centroid,
+    contains,
+    convex_decomposition,
+    mass_properties,
+    winding_number,
+)
 from .medial import PolarBalls, inner_balls, polar_balls, voronoi_balls
 from .medial_axis import MedialAxis, medial_axis
 from .normals import face_areas, face_normals, vertex_normals
@@ -71,6 +80,7 @@ __all__ = [
     "Circle",
     "ClippedCells",
     "ComputationError",
+    "ConvexDecomposition",
     "ConvexHull",
     "Cylinder",
     "DegenerateInputError",
@@ -101,6 +111,7 @@ __all__ = [
     "bounding_sphere",
     "centroid",
     "contains",
+    "convex_decomposition",
     "convex_hull",
     "delaunay",
     "dual_shape",

@@ -1,4 +1,5 @@
-"""Mass properties, centroids (the lecture's four methods) and point-in-solid tests."""
+"""Mass properties, centroids (the lecture's methods 1-4), convex decomposition and
+point-in-solid tests."""
 
 from __future__ import annotations
 
@@ -9,16 +10,18 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _core
-from ._mesh import as_mesh
+from ._mesh import Mesh, as_mesh
 from ._dask import is_dask_array, map_point_chunks
 from ._typing import BoolArray, CentroidMethod, Closure, Float64Array, InsideMethod, MeshLike
 from ._validate import choice, integer, points_array, rng_seed
 
 __all__ = [
     "Centroid",
+    "ConvexDecomposition",
     "MassProperties",
     "centroid",
     "contains",
+    "convex_decomposition",
     "mass_properties",
     "winding_number",
 ]
@@ -33,6 +36,7 @@ _METHOD = {
     "surface": _core.CentroidMethod.surface,
     "vertices": _core.CentroidMethod.vertices,
     "monte_carlo": _core.CentroidMethod.monte_carlo,
+    "convex_decomposition": _core.CentroidMethod.convex_decomposition,
 }
 
 
@@ -263,21 +267,26 @@ def centroid(
     Parameters
     ----------
     mesh : Mesh, trimesh.Trimesh, or (vertices, faces)
-    method : {"volume", "surface", "vertices", "monte_carlo"}, default "volume"
+    method : {"volume", "surface", "vertices", "monte_carlo", "convex_decomposition"}, default "volume"
         ``"vertices"`` (method 1): the mean of the vertices used by a face,
         skewed where vertices are dense. ``"surface"`` (method 2): the
         area-weighted mean of the faces' centroids, the centroid of a thin
         shell; any mesh, open or not. ``"monte_carlo"`` (method 3a): the mean
         of ``samples`` points drawn uniformly in the bounding box that
-        :func:`contains` finds inside, with its standard error. ``"volume"``
-        (method 4): the centre of mass of the solid, exact, from
-        :func:`mass_properties`.
+        :func:`contains` finds inside, with its standard error.
+        ``"convex_decomposition"`` (method 3b): the volume-weighted mean of the
+        exact centres of the convex pieces of :func:`convex_decomposition`,
+        which is the solid's centre of mass; costly (seconds for a few hundred
+        faces, see there), and the lecture's variant, method 2 on each piece,
+        is that function's ``surface_center``. ``"volume"`` (method 4): the
+        centre of mass of the solid, exact, from :func:`mass_properties`.
     samples : int, default 100000
         ``"monte_carlo"``: points drawn (at least 1).
     seed : int, default 0
         ``"monte_carlo"``: generator seed (a 64-bit mt19937); same seed, same answer.
     closure : {"manifold", "cycle", "none"}, default "manifold"
         ``"volume"``: the closure check of :func:`mass_properties`.
+        (``"convex_decomposition"`` always needs a closed manifold.)
 
     Returns
     -------
@@ -305,6 +314,117 @@ def centroid(
         standard_error=_readonly(d.standard_error),
         samples=int(d.samples),
         inside=int(d.inside),
+    )
+
+
+@dataclass(frozen=True)
+class ConvexDecomposition:
+    """The solid of a closed mesh as convex pieces (the lecture's centroid method 3b).
+
+    Attributes
+    ----------
+    pieces : tuple of Mesh
+        Closed convex triangle meshes, outward, over their own vertices (each
+        vertex an extreme point of its piece); their interiors are disjoint and
+        their union is the solid.
+    volumes : (k,) float64
+        Of every piece; they sum to ``volume``.
+    centers : (k, 3) float64
+        The exact centre of mass of every piece.
+    surface_centers : (k, 3) float64
+        The lecture's method 2 on every piece: the area-weighted mean of its
+        faces' centroids, the centre of its surface (equal to ``centers`` for a
+        centrally symmetric piece only).
+    center : (3,) float64
+        ``volumes @ centers / volume``: the solid's centre of mass.
+    surface_center : (3,) float64
+        ``volumes @ surface_centers / volume``: method 3b as the lecture states it,
+        an approximation.
+    volume : float
+        The solid's volume.
+    """
+
+    pieces: tuple[Mesh, ...] = field(repr=False)
+    volumes: Float64Array
+    centers: Float64Array
+    surface_centers: Float64Array
+    center: Float64Array
+    surface_center: Float64Array
+    volume: float
+
+
+def convex_decomposition(mesh: MeshLike) -> ConvexDecomposition:
+    """Cut the solid a closed mesh bounds into convex pieces, exactly.
+
+    CGAL's Nef polyhedra over exact rationals and their ``convex_decomposition_3``
+    (Hachenberger 2009): walls are raised from every reflex edge (an edge whose
+    faces make more than 180 degrees inside the solid) until every cell is
+    convex, giving O(r^2) pieces for r reflex edges. Polygons are first fanned
+    about their vertex centroid (as :func:`mass_properties` integrates a
+    non-planar one; the fans of a planar polygon merge again). Each piece is
+    returned as the exact convex hull of its cell's vertices, rounded to double.
+
+    Cost: exact arithmetic on one core, dominated by the reflex edges. Measured
+    on two busy cores: a cube with a notch or an L-shape in milliseconds, an
+    icosphere of 1280 triangles (convex: one piece) in 0.5 s, tori of 64, 256
+    and 1024 triangles in 1, 6 and 28 s (49, 174 and 730 pieces), the genus-2
+    polygon mesh of 220 faces in 11 s (361 pieces), a 2880-triangle knot in
+    61 s (1639 pieces); memory stays below 200 MB at that size. Practical up to
+    about a thousand triangles of curved surface; larger curved meshes take
+    minutes. Convex meshes and boxy CAD shapes (few reflex edges) go further.
+
+    Parameters
+    ----------
+    mesh : Mesh, trimesh.Trimesh, or (vertices, faces)
+        Closed, edge- and vertex-manifold, consistently oriented (inward meshes
+        are turned), without self-intersections or zero-area faces. Several
+        components are fine, and a component wound against its enclosing one is
+        a cavity.
+
+    Returns
+    -------
+    ConvexDecomposition
+
+    Raises
+    ------
+    NotClosedError
+        Boundary or non-manifold edges, or inconsistent orientation (the counts).
+    InvalidInputError
+        A non-manifold vertex, a zero-area face, two faces that intersect (each
+        named), or components oriented against each other other than as cavities.
+    DegenerateInputError
+        No faces.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import shapequery as sq
+    >>> # an L: the unit cube's 2 x 2 x 1 box without the quarter x > 1, y > 1
+    >>> v = [[0, 0, 0], [2, 0, 0], [2, 1, 0], [1, 1, 0], [1, 2, 0], [0, 2, 0]]
+    >>> v += [[x, y, 1] for x, y, _ in v]
+    >>> bottom, top = [5, 4, 3, 2, 1, 0], [6, 7, 8, 9, 10, 11]
+    >>> sides = [[i, (i + 1) % 6, (i + 1) % 6 + 6, i + 6] for i in range(6)]
+    >>> d = sq.convex_decomposition(sq.Mesh(v, [bottom, top, *sides]))
+    >>> len(d.pieces), float(d.volume), d.center.round(12).tolist()
+    (2, 3.0, [0.833333333333, 0.833333333333, 0.5])
+    """
+    m = as_mesh(mesh)
+    d = _core.convex_decomposition(*m._core_args)
+    vertices, triangles = np.asarray(d.vertices), np.asarray(d.triangles)
+    vertex_offsets, triangle_offsets = np.asarray(d.vertex_offsets), np.asarray(d.triangle_offsets)
+    pieces = tuple(
+        Mesh(vertices[vertex_offsets[i]:vertex_offsets[i + 1]].copy(),
+             triangles[triangle_offsets[i]:triangle_offsets[i + 1]] - vertex_offsets[i])
+        for i in range(len(vertex_offsets) - 1)
+    )
+    return ConvexDecomposition(
+        pieces=pieces,
+        volumes=_readonly(np.asarray(d.volumes)),
+        centers=_readonly(np.asarray(d.centers)),
+        surface_centers=_readonly(np.asarray(d.surface_centers)),
+        center=_readonly(np.asarray(d.center)),
+        surface_center=_readonly(np.asarray(d.surface_center)),
+        volume=float(d.volume),
     )
 
 

@@ -1,0 +1,232 @@
+"""convex_decomposition and centroid method 3b: the pieces against independent oracles
+(tetrahedra, scipy's hull), closed forms on prisms of known decomposition, the exact 3b
+centroid against Mirtich's (method 4), and a clear error for every kind of bad solid."""
+
+from __future__ import annotations
+
+import threading
+import time
+
+import numpy as np
+import pytest
+import shapequery as sq
+from conftest import cube_triangles, load_data_mesh, random_rotation
+from oracles import fan_triangles, polyhedral_torus, tet_oracle
+
+ConvexHull = pytest.importorskip("scipy.spatial").ConvexHull
+
+
+def prism(outline, caps, height=1.0):
+    """The outline (counter-clockwise (x, y) points) extruded to ``height`` as an outward
+    triangle mesh; ``caps`` triangulates the outline (non-convex outlines need one: the
+    fan about the vertex centroid folds)."""
+    outline = np.asarray(outline, dtype=np.float64)
+    n = len(outline)
+    v = np.concatenate([np.c_[outline, np.zeros(n)], np.c_[outline, np.full(n, height)]])
+    caps = np.asarray(caps)
+    sides = [[i, (i + 1) % n, (i + 1) % n + n] for i in range(n)]
+    sides += [[i, (i + 1) % n + n, i + n] for i in range(n)]
+    return v, np.concatenate([caps[:, ::-1], caps + n, sides]).astype(np.int64)
+
+
+# An L: the 2 x 2 square without its quarter x > 1, y > 1 (area 3, centroid (5/6, 5/6)).
+L_OUTLINE = [[0, 0], [2, 0], [2, 1], [1, 1], [1, 2], [0, 2]]
+L_CAPS = [[0, 1, 2], [0, 2, 3], [0, 3, 4], [0, 4, 5]]
+# A 3 x 3 square with a 1 x 1 notch cut into its top edge (area 8, centroid (3/2, 11/8)).
+U_OUTLINE = [[0, 0], [3, 0], [3, 3], [2, 3], [2, 2], [1, 2], [1, 3], [0, 3]]
+U_CAPS = [[0, 1, 4], [1, 2, 4], [2, 3, 4], [0, 4, 5], [0, 5, 7], [5, 6, 7]]
+
+
+def surface_centroid(vertices, triangles):
+    p = vertices[triangles]
+    area = 0.5 * np.linalg.norm(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), axis=1)
+    return (area[:, None] * p.mean(axis=1)).sum(0) / area.sum()
+
+
+def check_pieces(d: sq.ConvexDecomposition, volume: float, center, scale: float) -> None:
+    """Every piece convex (its hull has its volume and all its vertices), closed, with the
+    volume and centres of the tetrahedra oracle; the totals those of the solid."""
+    assert len(d.pieces) == len(d.volumes) == len(d.centers) == len(d.surface_centers) >= 1
+    for piece, v, c, s in zip(d.pieces, d.volumes, d.centers, d.surface_centers):
+        hull = ConvexHull(piece.vertices)
+        assert hull.volume == pytest.approx(v, rel=1e-9)
+        assert len(hull.vertices) == piece.n_vertices  # every vertex a hull vertex
+        t = sq.topology(piece)
+        assert t.is_closed and t.is_oriented and t.euler_characteristic == 2
+        tv, tc, _, _ = tet_oracle(piece.vertices, piece.faces)
+        assert v > 0 and tv == pytest.approx(v, rel=1e-12)
+        np.testing.assert_allclose(c, tc, atol=1e-12 * scale)
+        np.testing.assert_allclose(s, surface_centroid(piece.vertices, piece.faces), atol=1e-12 * scale)
+    assert d.volumes.sum() == pytest.approx(volume, rel=1e-12)
+    assert d.volume == pytest.approx(volume, rel=1e-12)
+    np.testing.assert_allclose(d.center, center, atol=1e-12 * scale)
+    np.testing.assert_allclose(d.center, d.volumes @ d.centers / d.volumes.sum(), atol=1e-12 * scale)
+    np.testing.assert_allclose(d.surface_center, d.volumes @ d.surface_centers / d.volumes.sum(),
+                               atol=1e-12 * scale)
+
+
+@pytest.mark.parametrize("height", [1.0, 2.5])
+def test_an_l_shaped_prism(height):
+    v, f = prism(L_OUTLINE, L_CAPS, height)
+    d = sq.convex_decomposition(sq.Mesh(v, f))
+    check_pieces(d, 3 * height, [5 / 6, 5 / 6, height / 2], np.linalg.norm([2, 2, height]))
+    assert len(d.pieces) >= 2  # not convex: one reflex edge needs one wall at least
+    # the walls are planes through the reflex edge; no piece crosses the missing quarter
+    for piece in d.pieces:
+        assert not sq.contains(piece, [[1.5, 1.5, height / 2]])[0]
+
+
+def test_a_cube_with_a_notch():
+    v, f = prism(U_OUTLINE, U_CAPS, 3.0)
+    d = sq.convex_decomposition(sq.Mesh(v, f))
+    # 27 - 3 = 24; the centroid: (27 * 3/2 - 3 * 5/2) / 24 = 11/8 across the notch
+    check_pieces(d, 24.0, [1.5, 11 / 8, 1.5], np.sqrt(27))
+    assert len(d.pieces) >= 3  # two reflex edges, three prongs
+    # pieces of a box-shaped solid cut by axis walls are boxes: method 2 is then exact
+    if all(np.prod(np.ptp(p.vertices, axis=0)) == pytest.approx(w) for p, w in zip(d.pieces, d.volumes)):
+        np.testing.assert_allclose(d.surface_center, d.center, atol=1e-12)
+
+
+def test_a_convex_solid_is_one_piece_and_method_2_is_not_its_centre():
+    # a tetrahedron: its surface centroid differs from its centre of mass except by symmetry
+    v = np.array([[0, 0, 0], [3, 0, 0], [0, 2, 0], [0, 0, 1]], dtype=np.float64)
+    f = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]], dtype=np.int64)
+    d = sq.convex_decomposition(sq.Mesh(v, f))
+    check_pieces(d, 1.0, v.mean(axis=0), 3.0)
+    assert len(d.pieces) == 1
+    np.testing.assert_allclose(d.surface_center, surface_centroid(v, f), atol=1e-14)
+    assert np.linalg.norm(d.surface_center - d.center) > 0.05
+
+
+def test_a_cavity_is_subtracted():
+    outer_v, outer_f = cube_triangles(3.0)
+    inner_v, inner_f = cube_triangles(1.0)
+    inner_v = inner_v + [1.5, 0.5, 0.5]  # [1.5, 2.5] x [0.5, 1.5] x [0.5, 1.5]
+    v = np.concatenate([outer_v, inner_v])
+    f = np.concatenate([outer_f, inner_f[:, ::-1] + 8])  # wound inward: a cavity
+    d = sq.convex_decomposition(sq.Mesh(v, f))
+    center = (27 * np.array([1.5, 1.5, 1.5]) - np.array([2.0, 1.0, 1.0])) / 26
+    check_pieces(d, 26.0, center, np.sqrt(27))
+
+
+def test_an_inward_mesh_is_turned_and_motions_move_the_centre():
+    v, f = prism(L_OUTLINE, L_CAPS, 1.0)
+    rotation = random_rotation(3)
+    moved = v @ rotation.T + [10.0, -4.0, 7.0]
+    d = sq.convex_decomposition(sq.Mesh(moved, f[:, ::-1]))
+    center = np.array([5 / 6, 5 / 6, 0.5]) @ rotation.T + [10.0, -4.0, 7.0]
+    check_pieces(d, 3.0, center, np.sqrt(9))
+
+
+def test_a_torus_of_planar_quads():
+    v, f = polyhedral_torus(R=2.0, r=0.7, n=8, k=5)  # 40 quads, fanned then merged again
+    mesh = sq.Mesh(v, f)
+    d = sq.convex_decomposition(mesh)
+    p = sq.mass_properties(mesh)
+    check_pieces(d, p.volume, p.center_of_mass, np.linalg.norm(np.ptp(v, axis=0)))
+    tv, tc, _, _ = tet_oracle(*fan_triangles(v, f))  # method 4 by an independent formula
+    assert d.volume == pytest.approx(tv, rel=1e-12)
+
+
+def test_the_vendored_double_torus_matches_method_4():
+    # the closed vendored meshes small enough for seconds: the genus-2 polygon mesh (220 faces)
+    data = load_data_mesh("cgal/double-torus-example.off")
+    mesh = data.mesh()
+    diagonal = np.linalg.norm(np.ptp(data.vertices, axis=0))
+    d = sq.convex_decomposition(mesh)
+    p = sq.mass_properties(mesh)
+    check_pieces(d, p.volume, p.center_of_mass, diagonal)
+    c = sq.centroid(mesh, method="convex_decomposition")
+    assert c.method == "convex_decomposition" and c.samples == 0
+    np.testing.assert_array_equal(c.point, d.center)
+    assert np.linalg.norm(c.point - p.center_of_mass) <= 1e-12 * diagonal
+    # the lecture's variant (method 2 on each piece) is an approximation, not the centre
+    assert np.linalg.norm(d.surface_center - p.center_of_mass) > 1e-6 * diagonal
+
+
+def test_centroid_method_3b_on_the_l():
+    v, f = prism(L_OUTLINE, L_CAPS, 1.0)
+    c = sq.centroid(sq.Mesh(v, f), method="convex_decomposition")
+    np.testing.assert_allclose(c.point, [5 / 6, 5 / 6, 0.5], atol=1e-14)
+    np.testing.assert_array_equal(c.standard_error, 0)
+
+
+def test_the_gil_is_released():
+    # while one thread decomposes, the main thread keeps running Python
+    mesh = sq.Mesh(*polyhedral_torus(n=8, k=5))
+    done = threading.Event()
+    worker = threading.Thread(target=lambda: (sq.convex_decomposition(mesh), done.set()))
+    start = time.perf_counter()
+    worker.start()
+    ticks = 0
+    while not done.is_set():
+        ticks += 1
+        time.sleep(0.001)
+    worker.join()
+    assert time.perf_counter() - start > 0.05 and ticks > 10
+
+
+# ------------------------------------------------------------------------- bad solids
+
+
+def two_cubes(offset):
+    v, f = cube_triangles()
+    return sq.Mesh(np.concatenate([v, v + offset]), np.concatenate([f, f + 8]))
+
+
+def test_bad_solids_raise_before_cgal():
+    v, f = cube_triangles()
+    with pytest.raises(sq.NotClosedError, match=r"2 boundary edges|4 boundary edges|boundary edges"):
+        sq.convex_decomposition(sq.Mesh(v, f[2:]))  # a face (two triangles) missing
+    with pytest.raises(sq.NotClosedError, match="inconsistently oriented"):
+        sq.convex_decomposition(sq.Mesh(v, np.concatenate([f[:1, ::-1], f[1:]])))
+    # two cubes sharing an edge (non-manifold edge), then sharing a vertex only
+    shared_edge = np.concatenate([v, v + [1, 1, 0]])
+    _, keep = np.unique(shared_edge, axis=0, return_inverse=True)
+    ff = np.concatenate([f, f + 8])
+    with pytest.raises(sq.NotClosedError, match="1 non-manifold edges"):
+        sq.convex_decomposition(sq.Mesh(np.unique(shared_edge, axis=0), keep.reshape(-1)[ff]))
+    shared_vertex = np.concatenate([v, v + [1, 1, 1]])
+    merged, keep = np.unique(shared_vertex, axis=0, return_inverse=True)
+    with pytest.raises(sq.InvalidInputError, match=r"vertex-manifold mesh; vertex \d+ joins 2"):
+        sq.convex_decomposition(sq.Mesh(merged, keep.reshape(-1)[ff]))
+    with pytest.raises(sq.InvalidInputError, match=r"faces\[\d+\] and faces\[\d+\] intersect"):
+        sq.convex_decomposition(two_cubes([0.5, 0.5, 0.5]))  # overlapping
+    with pytest.raises(sq.InvalidInputError, match=r"faces\[\d+\] and faces\[\d+\] intersect"):
+        sq.convex_decomposition(two_cubes([1.0, 0.0, 0.0]))  # touching along a face, unshared
+    flat = v.copy()
+    flat[7] = flat[3]  # the top corner (0, 1, 1) moved onto (1, 1, 1)... collapses faces
+    with pytest.raises(sq.InvalidInputError, match=r"faces\[\d+\] has zero area|intersect"):
+        sq.convex_decomposition(sq.Mesh(flat, f))
+    with pytest.raises(sq.DegenerateInputError, match="no faces"):
+        sq.convex_decomposition(sq.Mesh(v, np.zeros((0, 3), dtype=np.int64)))
+    with pytest.raises(sq.NotClosedError):
+        sq.centroid(sq.Mesh(v, f[2:]), method="convex_decomposition")
+
+
+def test_components_wound_against_each_other():
+    # two disjoint cubes, the second inward: not a cavity (it is outside the first)
+    v, f = cube_triangles()
+    mesh = sq.Mesh(np.concatenate([v, v + [3, 0, 0]]), np.concatenate([f, f[:, ::-1] + 8]))
+    with pytest.raises(sq.InvalidInputError, match="oriented inconsistently with each other"):
+        sq.convex_decomposition(mesh)
+
+
+@pytest.mark.parametrize("name", ["trimesh/shared.STL", "trimesh/joined_tetrahedra.obj",
+                                  "trimesh/multibody.stl", "cgal/fused_vertices.off"])
+def test_vendored_meshes_that_are_not_manifold_solids(name):
+    with pytest.raises(sq.InvalidInputError):
+        sq.convex_decomposition(load_data_mesh(name).mesh())
+
+
+def test_degenerate_face_is_named():
+    v, f = cube_triangles()
+    v = np.concatenate([v, [[0.5, 0.5, 0.0]]])  # the midpoint of the bottom's diagonal
+    # the bottom (z = 0) quad's two triangles, (0, 2, 6) and (0, 6, 4), become four, one
+    # of them (0, 8, 6)... replaced by a sliver through the midpoint of (0, 6)
+    bottom = [i for i, t in enumerate(f) if np.all(v[t][:, 2] == 0)]
+    rest = np.delete(f, bottom, axis=0)
+    new = np.array([[0, 2, 6], [0, 6, 8], [0, 8, 4], [8, 6, 4]])
+    mesh = sq.Mesh(v, np.concatenate([rest, new]))
+    with pytest.raises(sq.InvalidInputError, match=rf"faces\[{len(rest) + 1}\] has zero area"):
+        sq.convex_decomposition(mesh)
