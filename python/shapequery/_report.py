@@ -146,9 +146,37 @@ def _mass_section(mesh: Mesh, w: Callable[[str], Any], run: Callable[[str, Calla
                          f"  +- {fmt(mc.standard_error)} (1 s.e., {mc.inside} of {mc.samples} inside)"))
         except ShapeQueryError as exc:
             w(f"  Monte Carlo: {exc}\n")
+        _convex_decomposition_rows(mesh, rows, w, run)
     for label, point, note in rows:
         w(f"  {label:<28} {fmt(point)}  {np.linalg.norm(point - true) / diagonal:.3g}{note}\n")
     w("\n")
+
+
+# The exact decomposition costs about 10-50 ms a triangle of curved surface here: the
+# report runs it on meshes up to this many fan triangles (a few seconds at most).
+REPORT_DECOMPOSITION_TRIANGLES = 600
+
+
+def _convex_decomposition_rows(mesh: Mesh, rows: list[tuple[str, np.ndarray, str]],
+                               w: Callable[[str], Any],
+                               run: Callable[[str, Callable[[], Any]], Any]) -> None:
+    """Method 3b, both ways: exact piece centres, and the lecture's method 2 per piece."""
+    from .mass import convex_decomposition
+
+    sizes = mesh.face_sizes
+    n_triangles = int(np.where(sizes == 3, 1, sizes).sum())
+    if n_triangles > REPORT_DECOMPOSITION_TRIANGLES:
+        w(f"  convex decomposition (method 3b): skipped, {n_triangles} triangles (the report "
+          f"decomposes up to {REPORT_DECOMPOSITION_TRIANGLES}; sq.convex_decomposition has no limit)\n")
+        return
+    try:
+        d = run("convex_decomposition", lambda: convex_decomposition(mesh))
+    except ShapeQueryError as exc:
+        w(f"  convex decomposition (method 3b): {exc}\n")
+        return
+    note = f"  ({len(d.pieces)} convex pieces)"
+    rows.append(("convex pieces (method 3b)", d.center, note))
+    rows.append(("3b, method 2 per piece", d.surface_center, note))
 
 
 def _bounding_volumes(mesh: Mesh, run: Callable[[str, Callable[[], Any]], Any],

@@ -379,7 +379,9 @@ def convex_decomposition(mesh: MeshLike) -> ConvexDecomposition:
         Closed, edge- and vertex-manifold, consistently oriented (inward meshes
         are turned), without self-intersections or zero-area faces. Several
         components are fine, and a component wound against its enclosing one is
-        a cavity.
+        a cavity. A non-convex polygon whose fan about its vertex centroid folds
+        or degenerates is refused (as intersecting or zero-area faces):
+        triangulate it first.
 
     Returns
     -------
@@ -399,13 +401,14 @@ def convex_decomposition(mesh: MeshLike) -> ConvexDecomposition:
     --------
     >>> import numpy as np
     >>> import shapequery as sq
-    >>> # an L: the unit cube's 2 x 2 x 1 box without the quarter x > 1, y > 1
+    >>> # an L prism: the 2 x 2 square without its quarter x > 1, y > 1, one unit thick
     >>> v = [[0, 0, 0], [2, 0, 0], [2, 1, 0], [1, 1, 0], [1, 2, 0], [0, 2, 0]]
     >>> v += [[x, y, 1] for x, y, _ in v]
-    >>> bottom, top = [5, 4, 3, 2, 1, 0], [6, 7, 8, 9, 10, 11]
-    >>> sides = [[i, (i + 1) % 6, (i + 1) % 6 + 6, i + 6] for i in range(6)]
-    >>> d = sq.convex_decomposition(sq.Mesh(v, [bottom, top, *sides]))
-    >>> len(d.pieces), float(d.volume), d.center.round(12).tolist()
+    >>> cap = [[0, 1, 2], [0, 2, 3], [0, 3, 4], [0, 4, 5]]  # the outline's fan is not a star
+    >>> faces = [t[::-1] for t in cap] + [[i + 6 for i in t] for t in cap]
+    >>> faces += [[i, (i + 1) % 6, (i + 1) % 6 + 6, i + 6] for i in range(6)]
+    >>> d = sq.convex_decomposition(sq.Mesh(v, faces))
+    >>> len(d.pieces), round(d.volume, 12), d.center.round(12).tolist()
     (2, 3.0, [0.833333333333, 0.833333333333, 0.5])
     """
     m = as_mesh(mesh)
