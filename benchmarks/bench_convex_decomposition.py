@@ -30,29 +30,12 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _common import loadavg, machine_line  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
-CASES = ("l_prism", "notched_cube", "icosphere3", "torus8x4", "torus16x8", "torus32x16",
-         "double_torus")
-
-
-def prism(outline, caps, height):
-    outline = np.asarray(outline, dtype=np.float64)
-    n = len(outline)
-    v = np.concatenate([np.c_[outline, np.zeros(n)], np.c_[outline, np.full(n, height)]])
-    caps = np.asarray(caps)
-    sides = [[i, (i + 1) % n, (i + 1) % n + n] for i in range(n)]
-    sides += [[i, (i + 1) % n + n, i + n] for i in range(n)]
-    return v, np.concatenate([caps[:, ::-1], caps + n, sides]).astype(np.int64)
+CASES = ("icosphere3", "torus8x4", "torus16x8", "torus32x16", "double_torus", "torus48x24")
 
 
 def make_mesh(case: str):
     import shapequery as sq
 
-    if case == "l_prism":
-        return sq.Mesh(*prism([[0, 0], [2, 0], [2, 1], [1, 1], [1, 2], [0, 2]],
-                              [[0, 1, 2], [0, 2, 3], [0, 3, 4], [0, 4, 5]], 1.0))
-    if case == "notched_cube":
-        return sq.Mesh(*prism([[0, 0], [3, 0], [3, 3], [2, 3], [2, 2], [1, 2], [1, 3], [0, 3]],
-                              [[0, 1, 4], [1, 2, 4], [2, 3, 4], [0, 4, 5], [0, 5, 7], [5, 6, 7]], 3.0))
     if case == "icosphere3":
         return sq.primitives.icosphere(3)
     if case.startswith("torus"):

@@ -19,7 +19,6 @@
 #include "detail/geometry.hpp"
 #include "detail/kernel.hpp"
 #include "detail/vertex_links.hpp"
-#include "detail/winding_tree.hpp"
 #include "shapequery/error.hpp"
 
 namespace shapequery {
@@ -31,14 +30,63 @@ using ExactMesh = CGAL::Surface_mesh<Epeck::Point_3>;
 using InexactMesh = CGAL::Surface_mesh<detail::Kernel::Point_3>;
 using detail::Vec3;
 
-/// Which input face a triangle of fan_triangles came from (polygons give several).
-std::vector<index_t> triangle_sources(const MeshView& mesh) {
-  std::vector<index_t> source;
+/// The triangles of the surface: a polygon fanned about its vertex centroid (the
+/// surface mass_properties integrates), or, where that fan folds (a non-convex
+/// polygon), about the first of its own vertices from which it is star-shaped.
+struct Surface {
+  std::vector<double> vertices;   // the mesh's, then the fans' centroids
+  std::vector<index_t> triangles;
+  std::vector<index_t> source;    // the input face of every triangle
+  index_t count() const { return static_cast<index_t>(source.size()); }
+};
+
+Surface triangulate(const MeshView& mesh) {
+  Surface s;
+  s.vertices.assign(mesh.vertices, mesh.vertices + 3 * mesh.n_vertices);
+  std::vector<Vec3> p;
   for (index_t f = 0; f < mesh.n_faces; ++f) {
     const index_t k = mesh.face_size(f);
-    source.insert(source.end(), static_cast<std::size_t>(k == 3 ? 1 : k), f);
+    const index_t* face = mesh.is_triangle_mesh() ? mesh.indices + 3 * f : mesh.indices + mesh.offsets[f];
+    if (k == 3) {
+      s.triangles.insert(s.triangles.end(), face, face + 3);
+      s.source.push_back(f);
+      continue;
+    }
+    p.clear();
+    Vec3 c, newell;
+    for (index_t i = 0; i < k; ++i) p.push_back(detail::position(mesh.vertices, face[i])), c += p.back();
+    c = (1.0 / static_cast<double>(k)) * c;
+    for (index_t i = 0; i < k; ++i) newell += detail::cross(p[i] - c, p[(i + 1) % k] - c);
+    // Every triangle (apex, p_i, p_i+1) turns the polygon's way: the fan is a star.
+    const auto star = [&](const Vec3& apex, index_t skip) {
+      for (index_t i = 0; i < k; ++i)
+        if (i != skip && (i + 1) % k != skip &&
+            !(detail::dot(detail::cross(p[i] - apex, p[(i + 1) % k] - apex), newell) > 0))
+          return false;
+      return true;
+    };
+    if (star(c, -1)) {
+      const index_t centre = static_cast<index_t>(s.vertices.size() / 3);
+      s.vertices.insert(s.vertices.end(), {c.x, c.y, c.z});
+      for (index_t i = 0; i < k; ++i) {
+        s.triangles.insert(s.triangles.end(), {centre, face[i], face[(i + 1) % k]});
+        s.source.push_back(f);
+      }
+      continue;
+    }
+    index_t apex = 0;
+    while (apex < k && !star(p[apex], apex)) ++apex;
+    if (apex == k)
+      throw InvalidInput("convex_decomposition: faces[" + std::to_string(f) + "] (" +
+                         std::to_string(k) + " vertices) is star-shaped neither from its vertex "
+                         "centroid nor from a vertex; triangulate it first");
+    for (index_t j = 1; j + 1 < k; ++j) {
+      s.triangles.insert(s.triangles.end(),
+                         {face[apex], face[(apex + j) % k], face[(apex + j + 1) % k]});
+      s.source.push_back(f);
+    }
   }
-  return source;
+  return s;
 }
 
 /// Closed, edge- and vertex-manifold and consistently oriented, or throws with the counts.
@@ -60,15 +108,16 @@ struct FirstIntersection {};
 
 /// Throws InvalidInput for the first degenerate triangle or intersecting pair,
 /// naming the input faces; CGAL's Nef construction assumes neither.
-void require_embedded(const detail::Triangles& t, const std::vector<index_t>& source,
-                      index_t n_points) {
+void require_embedded(const Surface& t) {
   using Point = detail::Kernel::Point_3;
   InexactMesh sm;
+  const index_t n_points = static_cast<index_t>(t.vertices.size() / 3);
   std::vector<InexactMesh::Vertex_index> vertex(static_cast<std::size_t>(n_points));
   for (index_t v = 0; v < n_points; ++v)
     vertex[v] = sm.add_vertex(Point(t.vertices[3 * v], t.vertices[3 * v + 1], t.vertices[3 * v + 2]));
-  for (index_t f = 0; f < t.count; ++f) {
-    const index_t* tri = t.indices + 3 * f;
+  const std::vector<index_t>& source = t.source;
+  for (index_t f = 0; f < t.count(); ++f) {
+    const index_t* tri = t.triangles.data() + 3 * f;
     if (CGAL::collinear(sm.point(vertex[tri[0]]), sm.point(vertex[tri[1]]), sm.point(vertex[tri[2]])))
       throw InvalidInput("convex_decomposition needs non-degenerate faces; faces[" +
                          std::to_string(source[f]) + "] has zero area (collinear or repeated " +
@@ -92,14 +141,14 @@ void require_embedded(const detail::Triangles& t, const std::vector<index_t>& so
                        "] intersect (or touch away from their shared vertices)");
 }
 
-double signed_volume(const detail::Triangles& t) {
-  const Vec3 o = detail::position(t.vertices, t.indices[0]);
+double signed_volume(const Surface& t) {
+  const double* v = t.vertices.data();
+  const Vec3 o = detail::position(v, t.triangles[0]);
   double six = 0;
-  for (index_t f = 0; f < t.count; ++f) {
-    const index_t* tri = t.indices + 3 * f;
-    six += detail::dot(detail::position(t.vertices, tri[0]) - o,
-                       detail::cross(detail::position(t.vertices, tri[1]) - o,
-                                     detail::position(t.vertices, tri[2]) - o));
+  for (index_t f = 0; f < t.count(); ++f) {
+    const index_t* tri = t.triangles.data() + 3 * f;
+    six += detail::dot(detail::position(v, tri[0]) - o,
+                       detail::cross(detail::position(v, tri[1]) - o, detail::position(v, tri[2]) - o));
   }
   return six / 6;
 }
@@ -153,11 +202,9 @@ ConvexDecomposition convex_decomposition(const MeshView& mesh) {
   detail::check_mesh_layout(mesh);
   if (mesh.n_faces == 0) throw DegenerateInput("convex_decomposition of a mesh with no faces");
   require_manifold_solid(mesh);  // also checks every index
-  const detail::Triangles t = detail::fan_triangles(mesh);
-  const index_t n_points = mesh.is_triangle_mesh()
-                               ? mesh.n_vertices
-                               : static_cast<index_t>(t.own_vertices.size() / 3);
-  require_embedded(t, triangle_sources(mesh), n_points);
+  const Surface t = triangulate(mesh);
+  const index_t n_points = static_cast<index_t>(t.vertices.size() / 3);
+  require_embedded(t);
   const double enclosed = signed_volume(t);
   const bool inward = enclosed < 0;
 
@@ -167,8 +214,8 @@ ConvexDecomposition convex_decomposition(const MeshView& mesh) {
   for (index_t v = 0; v < n_points; ++v)
     vertex[v] = exact.add_vertex(
         Epeck::Point_3(t.vertices[3 * v], t.vertices[3 * v + 1], t.vertices[3 * v + 2]));
-  for (index_t f = 0; f < t.count; ++f) {
-    const index_t* tri = t.indices + 3 * f;
+  for (index_t f = 0; f < t.count(); ++f) {
+    const index_t* tri = t.triangles.data() + 3 * f;
     exact.add_face(vertex[tri[0]], vertex[inward ? tri[2] : tri[1]], vertex[inward ? tri[1] : tri[2]]);
   }
   for (index_t v = 0; v < n_points; ++v)
@@ -179,7 +226,7 @@ ConvexDecomposition convex_decomposition(const MeshView& mesh) {
   CGAL::convex_decomposition_3(nef);
 
   ConvexDecomposition out;
-  const Vec3 origin = detail::position(t.vertices, t.indices[0]);
+  const Vec3 origin = detail::position(t.vertices.data(), t.triangles[0]);
   Vec3 weighted_center, weighted_surface_center;
   std::vector<Epeck::Point_3> points;
   for (auto c = ++nef.volumes_begin(); c != nef.volumes_end(); ++c) {  // the first is outside

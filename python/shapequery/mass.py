@@ -361,8 +361,12 @@ def convex_decomposition(mesh: MeshLike) -> ConvexDecomposition:
     faces make more than 180 degrees inside the solid) until every cell is
     convex, giving O(r^2) pieces for r reflex edges. Polygons are first fanned
     about their vertex centroid (as :func:`mass_properties` integrates a
-    non-planar one; the fans of a planar polygon merge again). Each piece is
-    returned as the exact convex hull of its cell's vertices, rounded to double.
+    non-planar one; the fans of a planar polygon merge again), or, where that
+    fan folds (a non-convex polygon), about the first of their vertices from
+    which they are star-shaped; a non-planar polygon fanned so bounds a
+    slightly different solid from the one :func:`mass_properties` integrates.
+    Each piece is returned as the exact convex hull of its cell's vertices,
+    rounded to double.
 
     Cost: exact arithmetic on one core, dominated by the reflex edges. Measured
     on two busy cores: a cube with a notch or an L-shape in milliseconds, an
@@ -379,9 +383,8 @@ def convex_decomposition(mesh: MeshLike) -> ConvexDecomposition:
         Closed, edge- and vertex-manifold, consistently oriented (inward meshes
         are turned), without self-intersections or zero-area faces. Several
         components are fine, and a component wound against its enclosing one is
-        a cavity. A non-convex polygon whose fan about its vertex centroid folds
-        or degenerates is refused (as intersecting or zero-area faces):
-        triangulate it first.
+        a cavity. A polygon star-shaped from neither its vertex centroid nor
+        one of its vertices is refused: triangulate it first.
 
     Returns
     -------
@@ -392,7 +395,7 @@ def convex_decomposition(mesh: MeshLike) -> ConvexDecomposition:
     NotClosedError
         Boundary or non-manifold edges, or inconsistent orientation (the counts).
     InvalidInputError
-        A non-manifold vertex, a zero-area face, two faces that intersect (each
+        A non-manifold vertex, a polygon that cannot be fanned, a zero-area face, two faces that intersect (each
         named), or components oriented against each other other than as cavities.
     DegenerateInputError
         No faces.
@@ -404,8 +407,7 @@ def convex_decomposition(mesh: MeshLike) -> ConvexDecomposition:
     >>> # an L prism: the 2 x 2 square without its quarter x > 1, y > 1, one unit thick
     >>> v = [[0, 0, 0], [2, 0, 0], [2, 1, 0], [1, 1, 0], [1, 2, 0], [0, 2, 0]]
     >>> v += [[x, y, 1] for x, y, _ in v]
-    >>> cap = [[0, 1, 2], [0, 2, 3], [0, 3, 4], [0, 4, 5]]  # the outline's fan is not a star
-    >>> faces = [t[::-1] for t in cap] + [[i + 6 for i in t] for t in cap]
+    >>> faces = [[5, 4, 3, 2, 1, 0], [6, 7, 8, 9, 10, 11]]  # the L-shaped bottom and top
     >>> faces += [[i, (i + 1) % 6, (i + 1) % 6 + 6, i + 6] for i in range(6)]
     >>> d = sq.convex_decomposition(sq.Mesh(v, faces))
     >>> len(d.pieces), round(d.volume, 12), d.center.round(12).tolist()

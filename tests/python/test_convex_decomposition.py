@@ -4,6 +4,7 @@ centroid against Mirtich's (method 4), and a clear error for every kind of bad s
 
 from __future__ import annotations
 
+import re
 import threading
 import time
 
@@ -11,15 +12,14 @@ import numpy as np
 import pytest
 import shapequery as sq
 from conftest import cube_triangles, load_data_mesh, random_rotation
-from oracles import fan_triangles, polyhedral_torus, tet_oracle
+from oracles import fan_triangles, polyhedral_torus, run_cli, tet_oracle
 
 ConvexHull = pytest.importorskip("scipy.spatial").ConvexHull
 
 
 def prism(outline, caps, height=1.0):
     """The outline (counter-clockwise (x, y) points) extruded to ``height`` as an outward
-    triangle mesh; ``caps`` triangulates the outline (non-convex outlines need one: the
-    fan about the vertex centroid folds)."""
+    triangle mesh; ``caps`` triangulates the outline."""
     outline = np.asarray(outline, dtype=np.float64)
     n = len(outline)
     v = np.concatenate([np.c_[outline, np.zeros(n)], np.c_[outline, np.full(n, height)]])
@@ -128,20 +128,68 @@ def test_a_torus_of_planar_quads():
     assert d.volume == pytest.approx(tv, rel=1e-12)
 
 
+def star_fans(vertices, faces):
+    """Triangles of a polygon mesh by the documented rule, written independently: a fan
+    about the vertex centroid where every triangle turns the polygon's way (Newell), else
+    about the first vertex from which that holds."""
+    v, tris = [np.asarray(vertices, dtype=np.float64)], []
+    n = len(v[0])
+    for face in faces:
+        face, p = list(face), v[0][list(face)]
+        k, c = len(face), v[0][list(face)].mean(axis=0)
+        newell = sum(np.cross(p[i] - c, p[(i + 1) % k] - c) for i in range(k))
+
+        def turns(apex):
+            return all(np.dot(np.cross(p[i] - apex, p[(i + 1) % k] - apex), newell) > 0
+                       for i in range(k) if not (np.array_equal(p[i], apex) or
+                                                 np.array_equal(p[(i + 1) % k], apex)))
+        if k == 3:
+            tris.append(face)
+        elif turns(c):
+            v.append(c[None])
+            tris += [[n, face[i], face[(i + 1) % k]] for i in range(k)]
+            n += 1
+        else:
+            a = next(i for i in range(k) if turns(p[i]))
+            tris += [[face[a], face[(a + j) % k], face[(a + j + 1) % k]] for j in range(1, k - 1)]
+    return np.concatenate(v), np.array(tris, dtype=np.int64)
+
+
 def test_the_vendored_double_torus_matches_method_4():
-    # the closed vendored meshes small enough for seconds: the genus-2 polygon mesh (220 faces)
+    # The closed vendored mesh small enough (220 polygons, genus 2; 11 s of CPU, 871 pieces),
+    # triangulated here, so that method 4 integrates the very surface that is decomposed:
+    # four of its non-convex faces fold when fanned about their centroid.
     data = load_data_mesh("cgal/double-torus-example.off")
-    mesh = data.mesh()
-    diagonal = np.linalg.norm(np.ptp(data.vertices, axis=0))
+    v, f = star_fans(data.vertices, data.faces_list())
+    mesh = sq.Mesh(v, f)
+    diagonal = np.linalg.norm(np.ptp(v, axis=0))
     d = sq.convex_decomposition(mesh)
     p = sq.mass_properties(mesh)
     check_pieces(d, p.volume, p.center_of_mass, diagonal)
-    c = sq.centroid(mesh, method="convex_decomposition")
-    assert c.method == "convex_decomposition" and c.samples == 0
-    np.testing.assert_array_equal(c.point, d.center)
-    assert np.linalg.norm(c.point - p.center_of_mass) <= 1e-12 * diagonal
+    assert np.linalg.norm(d.center - p.center_of_mass) <= 1e-12 * diagonal
+    # the polygons' own method 4 (their folded fans integrated) differs by their
+    # non-planarity alone (2e-6 of the diagonal at most)
+    polygons = sq.mass_properties(data.mesh())
+    assert np.linalg.norm(d.center - polygons.center_of_mass) <= 1e-7 * diagonal
     # the lecture's variant (method 2 on each piece) is an approximation, not the centre
     assert np.linalg.norm(d.surface_center - p.center_of_mass) > 1e-6 * diagonal
+
+
+def test_polygons_are_fanned_from_a_vertex_where_the_centroid_fan_folds():
+    # the L's caps as hexagons: the vertex centroid (1, 1) is a corner, its fan degenerates
+    outline = np.array(L_OUTLINE, dtype=np.float64)
+    v = np.concatenate([np.c_[outline, np.zeros(6)], np.c_[outline, np.ones(6)]])
+    sides = [[i, (i + 1) % 6, (i + 1) % 6 + 6, i + 6] for i in range(6)]
+    d = sq.convex_decomposition(sq.Mesh(v, [[5, 4, 3, 2, 1, 0], [6, 7, 8, 9, 10, 11], *sides]))
+    check_pieces(d, 3.0, [5 / 6, 5 / 6, 0.5], 3.0)
+    # the notched square is star-shaped from no point of its own: refused, named
+    outline = np.array(U_OUTLINE, dtype=np.float64)
+    v = np.concatenate([np.c_[outline, np.zeros(8)], np.c_[outline, np.ones(8)]])
+    sides = [[i, (i + 1) % 8, (i + 1) % 8 + 8, i + 8] for i in range(8)]
+    faces = [list(range(7, -1, -1)), list(range(8, 16)), *sides]
+    with pytest.raises(sq.InvalidInputError, match=r"faces\[0\] \(8 vertices\) is star-shaped "
+                                                   "neither from its vertex centroid nor from a vertex"):
+        sq.convex_decomposition(sq.Mesh(v, faces))
 
 
 def test_centroid_method_3b_on_the_l():
@@ -230,3 +278,29 @@ def test_degenerate_face_is_named():
     mesh = sq.Mesh(v, np.concatenate([rest, new]))
     with pytest.raises(sq.InvalidInputError, match=rf"faces\[{len(rest) + 1}\] has zero area"):
         sq.convex_decomposition(mesh)
+
+
+def test_the_report_shows_method_3b(tmp_path):
+    v, f = prism(U_OUTLINE, U_CAPS, 3.0)
+    path = tmp_path / "notched_cube.off"
+    path.write_text(f"OFF\n{len(v)} {len(f)} 0\n" + "".join(f"{x!r} {y!r} {z!r}\n" for x, y, z in v)
+                    + "".join(f"3 {a} {b} {c}\n" for a, b, c in f))
+    result = run_cli("report", str(path))
+    assert result.returncode == 0, result.stderr
+    exact = next(line for line in result.stdout.splitlines() if "convex pieces (method 3b)" in line)
+    lecture = next(line for line in result.stdout.splitlines() if "3b, method 2 per piece" in line)
+    d = sq.convex_decomposition(sq.Mesh(v, f))
+    assert f"({len(d.pieces)} convex pieces)" in exact
+    # after the point, the distance to the true centroid in diagonals
+    def distance(line):
+        return float(re.search(r"\)  (\S+)  \(\d+ convex pieces\)", line).group(1))
+
+    assert distance(exact) < 1e-12
+    expected = np.linalg.norm(d.surface_center - [1.5, 11 / 8, 1.5]) / np.sqrt(27)
+    assert distance(lecture) == pytest.approx(expected, rel=1e-2, abs=1e-12)
+
+
+def test_the_report_skips_large_meshes():
+    result = run_cli("report")  # the demo torus: 4608 fan triangles
+    assert result.returncode == 0, result.stderr
+    assert "convex decomposition (method 3b): skipped, 4608 triangles" in result.stdout

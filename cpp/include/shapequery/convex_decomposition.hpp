@@ -41,13 +41,16 @@ struct ConvexDecomposition {
 
 /// Cuts the solid a closed mesh bounds into convex pieces (Hachenberger's
 /// decomposition: O(r^2) pieces for r reflex edges). Polygons are first fanned
-/// about their vertex centroid, as every query does. The mesh must be closed,
+/// about their vertex centroid, as every query does, or, where that fan folds
+/// (a non-convex polygon), about the first of their vertices from which they
+/// are star-shaped. The mesh must be closed,
 /// edge- and vertex-manifold, consistently oriented (either way: an inward mesh
 /// is turned) and free of self-intersections and degenerate faces; all of it is
 /// checked before CGAL sees the mesh. Costly: exact arithmetic, about 10-50 ms
 /// per reflex edge on one core (see the Python docstring for measured figures).
 /// @throws NotClosed for boundary or non-manifold edges or inconsistent orientation
-/// @throws InvalidInput for bad layout, a non-manifold vertex, a degenerate
+/// @throws InvalidInput for bad layout, a non-manifold vertex, a polygon
+///         star-shaped from neither its centroid nor a vertex, a degenerate
 ///         (zero-area) face, two faces that intersect, or components whose
 ///         orientations contradict each other (the pieces' volume then differs
 ///         from the enclosed volume)
