@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "detail/checks.hpp"
+#include "detail/disjoint_sets.hpp"
 #include "detail/geometry.hpp"
 #include "detail/kernel.hpp"
 #include "detail/vertex_links.hpp"
@@ -141,16 +142,55 @@ void require_embedded(const Surface& t) {
                        "] intersect (or touch away from their shared vertices)");
 }
 
-double signed_volume(const Surface& t) {
+/// The signed volume a set of the surface's triangles bounds (about its first vertex).
+double signed_volume(const Surface& t, const std::vector<index_t>& triangles) {
   const double* v = t.vertices.data();
-  const Vec3 o = detail::position(v, t.triangles[0]);
+  const Vec3 o = detail::position(v, t.triangles[3 * triangles[0]]);
   double six = 0;
-  for (index_t f = 0; f < t.count(); ++f) {
+  for (index_t f : triangles) {
     const index_t* tri = t.triangles.data() + 3 * f;
     six += detail::dot(detail::position(v, tri[0]) - o,
                        detail::cross(detail::position(v, tri[1]) - o, detail::position(v, tri[2]) - o));
   }
   return six / 6;
+}
+
+/// The triangles of every vertex-connected component (the surface is vertex-manifold,
+/// so these are its shells).
+std::vector<std::vector<index_t>> component_triangles(const Surface& t) {
+  detail::DisjointSets sets(static_cast<index_t>(t.vertices.size() / 3));
+  for (index_t f = 0; f < t.count(); ++f) {
+    const index_t* tri = t.triangles.data() + 3 * f;
+    sets.unite(tri[0], tri[1]);
+    sets.unite(tri[0], tri[2]);
+  }
+  std::vector<std::vector<index_t>> components;
+  std::vector<index_t> label(t.vertices.size() / 3, -1);
+  for (index_t f = 0; f < t.count(); ++f) {
+    index_t& l = label[sets.find(t.triangles[3 * f])];
+    if (l < 0) l = static_cast<index_t>(components.size()), components.emplace_back();
+    components[l].push_back(f);
+  }
+  return components;
+}
+
+/// The exact Nef polyhedron of the solid one shell bounds (doubles are exact
+/// rationals), the shell turned outward first.
+Nef filled_shell(const Surface& t, const std::vector<index_t>& triangles) {
+  ExactMesh exact;
+  std::vector<ExactMesh::Vertex_index> vertex(t.vertices.size() / 3);
+  const auto add = [&](index_t v) {
+    if (vertex[v] == ExactMesh::null_vertex())
+      vertex[v] = exact.add_vertex(
+          Epeck::Point_3(t.vertices[3 * v], t.vertices[3 * v + 1], t.vertices[3 * v + 2]));
+    return vertex[v];
+  };
+  const bool inward = signed_volume(t, triangles) < 0;
+  for (index_t f : triangles) {
+    const index_t* tri = t.triangles.data() + 3 * f;
+    exact.add_face(add(tri[0]), add(tri[inward ? 2 : 1]), add(tri[inward ? 1 : 2]));
+  }
+  return Nef(exact);
 }
 
 /// Appends one convex piece (the exact hull of a Nef volume's vertices) and its centres.
@@ -203,26 +243,21 @@ ConvexDecomposition convex_decomposition(const MeshView& mesh) {
   if (mesh.n_faces == 0) throw DegenerateInput("convex_decomposition of a mesh with no faces");
   require_manifold_solid(mesh);  // also checks every index
   const Surface t = triangulate(mesh);
-  const index_t n_points = static_cast<index_t>(t.vertices.size() / 3);
   require_embedded(t);
-  const double enclosed = signed_volume(t);
-  const bool inward = enclosed < 0;
 
-  // The exact Nef polyhedron of the surface (doubles are exact rationals), turned outward.
-  ExactMesh exact;
-  std::vector<ExactMesh::Vertex_index> vertex(static_cast<std::size_t>(n_points));
-  for (index_t v = 0; v < n_points; ++v)
-    vertex[v] = exact.add_vertex(
-        Epeck::Point_3(t.vertices[3 * v], t.vertices[3 * v + 1], t.vertices[3 * v + 2]));
-  for (index_t f = 0; f < t.count(); ++f) {
-    const index_t* tri = t.triangles.data() + 3 * f;
-    exact.add_face(vertex[tri[0]], vertex[inward ? tri[2] : tri[1]], vertex[inward ? tri[1] : tri[2]]);
+  // One Nef polyhedron per component, filled whatever its orientation, combined
+  // by symmetric difference: for disjoint embedded shells that is the solid
+  // (a shell inside another bounds a cavity), which the volume check below
+  // compares with what the orientations say.
+  const std::vector<std::vector<index_t>> components = component_triangles(t);
+  double enclosed = 0;
+  Nef nef;
+  for (const std::vector<index_t>& component : components) {
+    enclosed += signed_volume(t, component);
+    Nef shell = filled_shell(t, component);
+    nef = components.size() == 1 ? std::move(shell) : nef ^ shell;
   }
-  for (index_t v = 0; v < n_points; ++v)
-    if (exact.is_isolated(vertex[v])) exact.remove_vertex(vertex[v]);  // unused by any face
-  exact.collect_garbage();
-  Nef nef(exact);
-  exact.clear();
+  enclosed = std::abs(enclosed);  // an inward mesh is turned
   CGAL::convex_decomposition_3(nef);
 
   ConvexDecomposition out;
@@ -237,11 +272,11 @@ ConvexDecomposition convex_decomposition(const MeshView& mesh) {
     add_piece(out, points, origin, weighted_center, weighted_surface_center);
   }
   if (!(out.volume > 0)) throw DegenerateInput("convex_decomposition: the mesh encloses no volume");
-  // Components wound against each other (not a cavity inside its shell) make
-  // Nef's solid differ from the enclosed volume; the pieces would then be wrong.
-  if (!(std::abs(out.volume - std::abs(enclosed)) <= 1e-9 * std::abs(enclosed)))
-    throw InvalidInput("convex_decomposition: the pieces' volume " + std::to_string(out.volume) +
-                       " differs from the enclosed volume " + std::to_string(std::abs(enclosed)) +
+  // A component wound against the nesting (an inward shell outside any other, an
+  // outward one inside a shell) makes the solid differ from the enclosed volume.
+  if (!(std::abs(out.volume - enclosed) <= 1e-9 * enclosed))
+    throw InvalidInput("convex_decomposition: the solid's volume " + std::to_string(out.volume) +
+                       " differs from the enclosed (signed) volume " + std::to_string(enclosed) +
                        ": the mesh's components are oriented inconsistently with each other");
   const Vec3 center = origin + (1 / out.volume) * weighted_center;
   const Vec3 surface_center = origin + (1 / out.volume) * weighted_surface_center;
