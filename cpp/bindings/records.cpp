@@ -89,7 +89,8 @@ void bind_records(py::module_& m) {
       .matrix("surface_centers", &ConvexDecomposition::surface_centers)
       .array("center", &ConvexDecomposition::center)
       .array("surface_center", &ConvexDecomposition::surface_center)
-      .value("volume", &ConvexDecomposition::volume);
+      .value("volume", &ConvexDecomposition::volume)
+      .value("slivers", &ConvexDecomposition::slivers);
   RecordClass<Topology>(m, "Topology")
       .value("vertices", &Topology::vertices)
       .value("edges", &Topology::edges)

@@ -193,13 +193,14 @@ Nef filled_shell(const Surface& t, const std::vector<index_t>& triangles) {
   return Nef(exact);
 }
 
-/// Appends one convex piece (the exact hull of a Nef volume's vertices) and its centres.
+/// Appends one convex piece (the exact hull of a Nef volume's vertices) and its
+/// centres, unless its volume from the rounded vertices is at most `min_volume`.
 void add_piece(ConvexDecomposition& out, const std::vector<Epeck::Point_3>& points,
-               const Vec3& origin, Vec3& weighted_center, Vec3& weighted_surface_center) {
+               double min_volume, const Vec3& origin, Vec3& weighted_center,
+               Vec3& weighted_surface_center) {
   ExactMesh hull;
   CGAL::convex_hull_3(points.begin(), points.end(), hull);
-  if (hull.number_of_faces() < 4) return;  // a flat shell bounds no volume
-  const index_t first = out.vertices.rows;
+  const index_t first = out.vertices.rows, first_triangle = out.triangles.rows;
   for (const auto v : hull.vertices()) {
     const auto& p = hull.point(v);
     out.vertices.push_row({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
@@ -224,6 +225,14 @@ void add_piece(ConvexDecomposition& out, const std::vector<Epeck::Point_3>& poin
     surface_moment += (twice_area / 6) * (p + q + r);
   }
   const double volume = six_volume / 6;
+  if (!(volume > min_volume)) {  // a sliver: flat once rounded
+    out.vertices.data.resize(static_cast<std::size_t>(3 * first));
+    out.vertices.rows = first;
+    out.triangles.data.resize(static_cast<std::size_t>(3 * first_triangle));
+    out.triangles.rows = first_triangle;
+    ++out.slivers;
+    return;
+  }
   const Vec3 center = a + (1 / six_volume) * moment;
   const Vec3 surface_center = a + (1 / area) * surface_moment;
   out.volumes.push_back(volume);
@@ -260,6 +269,10 @@ ConvexDecomposition convex_decomposition(const MeshView& mesh) {
   enclosed = std::abs(enclosed);  // an inward mesh is turned
   CGAL::convex_decomposition_3(nef);
 
+  // Walls raised from edges that are reflex by a rounding error (faces of a rotated
+  // mesh that were coplanar) cut slivers a rounding error thick: dropped.
+  constexpr double sliver_fraction = 1e-14;
+
   ConvexDecomposition out;
   const Vec3 origin = detail::position(t.vertices.data(), t.triangles[0]);
   Vec3 weighted_center, weighted_surface_center;
@@ -269,7 +282,8 @@ ConvexDecomposition convex_decomposition(const MeshView& mesh) {
     CGAL::Polyhedron_3<Epeck> shell;
     nef.convert_inner_shell_to_polyhedron(c->shells_begin(), shell);
     points.assign(shell.points_begin(), shell.points_end());
-    add_piece(out, points, origin, weighted_center, weighted_surface_center);
+    add_piece(out, points, sliver_fraction * enclosed, origin, weighted_center,
+              weighted_surface_center);
   }
   if (!(out.volume > 0)) throw DegenerateInput("convex_decomposition: the mesh encloses no volume");
   // A component wound against the nesting (an inward shell outside any other, an

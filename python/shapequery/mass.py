@@ -325,8 +325,8 @@ class ConvexDecomposition:
     ----------
     pieces : tuple of Mesh
         Closed convex triangle meshes, outward, over their own vertices (each
-        vertex an extreme point of its piece); their interiors are disjoint and
-        their union is the solid.
+        vertex an extreme point of its piece before rounding); their interiors
+        are disjoint and their union is the solid.
     volumes : (k,) float64
         Of every piece; they sum to ``volume``.
     centers : (k, 3) float64
@@ -342,6 +342,13 @@ class ConvexDecomposition:
         an approximation.
     volume : float
         The solid's volume.
+    slivers : int
+        Pieces left out as slivers: of a volume, from their rounded vertices, at
+        most 1e-14 of the solid's. An edge that is reflex by a rounding error
+        (two faces of a rotated mesh that were coplanar) raises a wall like any
+        other, and walls meeting at such angles cut cells a rounding error
+        thick; the exact pieces of a floating-point mesh are therefore more, and
+        thinner, than its ideal shape needs.
     """
 
     pieces: tuple[Mesh, ...] = field(repr=False)
@@ -351,6 +358,7 @@ class ConvexDecomposition:
     center: Float64Array
     surface_center: Float64Array
     volume: float
+    slivers: int
 
 
 def convex_decomposition(mesh: MeshLike) -> ConvexDecomposition:
@@ -430,6 +438,7 @@ def convex_decomposition(mesh: MeshLike) -> ConvexDecomposition:
         center=_readonly(np.asarray(d.center)),
         surface_center=_readonly(np.asarray(d.surface_center)),
         volume=float(d.volume),
+        slivers=int(d.slivers),
     )
 
 

@@ -43,20 +43,36 @@ def surface_centroid(vertices, triangles):
     return (area[:, None] * p.mean(axis=1)).sum(0) / area.sum()
 
 
-def check_pieces(d: sq.ConvexDecomposition, volume: float, center, scale: float) -> None:
-    """Every piece convex (its hull has its volume and all its vertices), closed, with the
-    volume and centres of the tetrahedra oracle; the totals those of the solid."""
+def check_pieces(d: sq.ConvexDecomposition, mesh: sq.Mesh, volume: float, center, scale: float,
+                 exact_vertices: bool = False) -> None:
+    """Every piece closed and convex (every vertex behind the plane of every face; qhull's
+    hull of its vertices has its volume, and, for ``exact_vertices``, all of them), inside
+    the solid, with the volume and moments of the tetrahedra oracle; the totals those of
+    the solid. Pieces a rounding error from flat are left to the moment checks: their
+    centres, and qhull's hull, are ill-conditioned. ``exact_vertices``: the input's
+    coordinates make every cut exact (axis-aligned solids), so every rounded vertex is
+    still a hull vertex and no sliver is cut."""
     assert len(d.pieces) == len(d.volumes) == len(d.centers) == len(d.surface_centers) >= 1
-    for piece, v, c, s in zip(d.pieces, d.volumes, d.centers, d.surface_centers):
-        hull = ConvexHull(piece.vertices)
-        assert hull.volume == pytest.approx(v, rel=1e-9)
-        assert len(hull.vertices) == piece.n_vertices  # every vertex a hull vertex
-        t = sq.topology(piece)
-        assert t.is_closed and t.is_oriented and t.euler_characteristic == 2
-        tv, tc, _, _ = tet_oracle(piece.vertices, piece.faces)
-        assert v > 0 and tv == pytest.approx(v, rel=1e-12)
-        np.testing.assert_allclose(c, tc, atol=1e-12 * scale)
-        np.testing.assert_allclose(s, surface_centroid(piece.vertices, piece.faces), atol=1e-12 * scale)
+    sound = d.volumes > 1e-9 * scale**3
+    for piece, v, c, s, well in zip(d.pieces, d.volumes, d.centers, d.surface_centers, sound):
+        p, t = piece.vertices, piece.faces
+        normals = np.cross(p[t[:, 1]] - p[t[:, 0]], p[t[:, 2]] - p[t[:, 0]])
+        heights = p @ normals.T - np.einsum("mi,mi->m", normals, p[t[:, 0]])  # (vertex, face)
+        assert heights.max() <= 1e-12 * scale**3
+        topo = sq.topology(piece)
+        assert topo.is_closed and topo.is_oriented and topo.euler_characteristic == 2
+        tv, tc, _, _ = tet_oracle(p, t)
+        assert v > 0 and tv == pytest.approx(v, rel=1e-12, abs=1e-15 * scale**3)
+        np.testing.assert_allclose(v * c, tv * tc, atol=1e-12 * scale**4)
+        np.testing.assert_allclose(s, surface_centroid(p, t), atol=1e-12 * scale)
+        if well:
+            hull = ConvexHull(p)
+            assert hull.volume == pytest.approx(v, rel=1e-9)
+            if exact_vertices:
+                assert len(hull.vertices) == piece.n_vertices  # every vertex a hull vertex
+    assert sq.contains(mesh, d.centers[sound]).all()
+    if exact_vertices:
+        assert sound.all() and d.slivers == 0
     assert d.volumes.sum() == pytest.approx(volume, rel=1e-12)
     assert d.volume == pytest.approx(volume, rel=1e-12)
     np.testing.assert_allclose(d.center, center, atol=1e-12 * scale)
@@ -68,8 +84,10 @@ def check_pieces(d: sq.ConvexDecomposition, volume: float, center, scale: float)
 @pytest.mark.parametrize("height", [1.0, 2.5])
 def test_an_l_shaped_prism(height):
     v, f = prism(L_OUTLINE, L_CAPS, height)
-    d = sq.convex_decomposition(sq.Mesh(v, f))
-    check_pieces(d, 3 * height, [5 / 6, 5 / 6, height / 2], np.linalg.norm([2, 2, height]))
+    mesh = sq.Mesh(v, f)
+    d = sq.convex_decomposition(mesh)
+    check_pieces(d, mesh, 3 * height, [5 / 6, 5 / 6, height / 2], np.linalg.norm([2, 2, height]),
+                 exact_vertices=True)
     assert len(d.pieces) >= 2  # not convex: one reflex edge needs one wall at least
     # the walls are planes through the reflex edge; no piece crosses the missing quarter
     for piece in d.pieces:
@@ -78,21 +96,25 @@ def test_an_l_shaped_prism(height):
 
 def test_a_cube_with_a_notch():
     v, f = prism(U_OUTLINE, U_CAPS, 3.0)
-    d = sq.convex_decomposition(sq.Mesh(v, f))
+    mesh = sq.Mesh(v, f)
+    d = sq.convex_decomposition(mesh)
     # 27 - 3 = 24; the centroid: (27 * 3/2 - 3 * 5/2) / 24 = 11/8 across the notch
-    check_pieces(d, 24.0, [1.5, 11 / 8, 1.5], np.sqrt(27))
+    check_pieces(d, mesh, 24.0, [1.5, 11 / 8, 1.5], np.sqrt(27), exact_vertices=True)
     assert len(d.pieces) >= 3  # two reflex edges, three prongs
-    # pieces of a box-shaped solid cut by axis walls are boxes: method 2 is then exact
-    if all(np.prod(np.ptp(p.vertices, axis=0)) == pytest.approx(w) for p, w in zip(d.pieces, d.volumes)):
-        np.testing.assert_allclose(d.surface_center, d.center, atol=1e-12)
+    # CGAL's walls are axis-parallel planes, so the pieces are boxes (each fills its own
+    # bounding box), and method 2 of a box is its centre: the lecture's 3b is exact here
+    for piece, volume in zip(d.pieces, d.volumes):
+        assert np.prod(np.ptp(piece.vertices, axis=0)) == pytest.approx(volume, rel=1e-14)
+    np.testing.assert_allclose(d.surface_center, d.center, atol=1e-14)
 
 
 def test_a_convex_solid_is_one_piece_and_method_2_is_not_its_centre():
     # a tetrahedron: its surface centroid differs from its centre of mass except by symmetry
     v = np.array([[0, 0, 0], [3, 0, 0], [0, 2, 0], [0, 0, 1]], dtype=np.float64)
     f = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]], dtype=np.int64)
-    d = sq.convex_decomposition(sq.Mesh(v, f))
-    check_pieces(d, 1.0, v.mean(axis=0), 3.0)
+    mesh = sq.Mesh(v, f)
+    d = sq.convex_decomposition(mesh)
+    check_pieces(d, mesh, 1.0, v.mean(axis=0), 3.0, exact_vertices=True)
     assert len(d.pieces) == 1
     np.testing.assert_allclose(d.surface_center, surface_centroid(v, f), atol=1e-14)
     assert np.linalg.norm(d.surface_center - d.center) > 0.05
@@ -104,18 +126,22 @@ def test_a_cavity_is_subtracted():
     inner_v = inner_v + [1.5, 0.5, 0.5]  # [1.5, 2.5] x [0.5, 1.5] x [0.5, 1.5]
     v = np.concatenate([outer_v, inner_v])
     f = np.concatenate([outer_f, inner_f[:, ::-1] + 8])  # wound inward: a cavity
-    d = sq.convex_decomposition(sq.Mesh(v, f))
+    mesh = sq.Mesh(v, f)
+    d = sq.convex_decomposition(mesh)
     center = (27 * np.array([1.5, 1.5, 1.5]) - np.array([2.0, 1.0, 1.0])) / 26
-    check_pieces(d, 26.0, center, np.sqrt(27))
+    check_pieces(d, mesh, 26.0, center, np.sqrt(27), exact_vertices=True)
+    inside_the_cavity = [2.0, 1.0, 1.0]
+    assert not any(sq.contains(piece, [inside_the_cavity])[0] for piece in d.pieces)
 
 
 def test_an_inward_mesh_is_turned_and_motions_move_the_centre():
     v, f = prism(L_OUTLINE, L_CAPS, 1.0)
     rotation = random_rotation(3)
     moved = v @ rotation.T + [10.0, -4.0, 7.0]
-    d = sq.convex_decomposition(sq.Mesh(moved, f[:, ::-1]))
+    mesh = sq.Mesh(moved, f[:, ::-1])
+    d = sq.convex_decomposition(mesh)
     center = np.array([5 / 6, 5 / 6, 0.5]) @ rotation.T + [10.0, -4.0, 7.0]
-    check_pieces(d, 3.0, center, np.sqrt(9))
+    check_pieces(d, mesh, 3.0, center, 3.0)
 
 
 def test_a_torus_of_planar_quads():
@@ -123,7 +149,7 @@ def test_a_torus_of_planar_quads():
     mesh = sq.Mesh(v, f)
     d = sq.convex_decomposition(mesh)
     p = sq.mass_properties(mesh)
-    check_pieces(d, p.volume, p.center_of_mass, np.linalg.norm(np.ptp(v, axis=0)))
+    check_pieces(d, mesh, p.volume, p.center_of_mass, np.linalg.norm(np.ptp(v, axis=0)))
     tv, tc, _, _ = tet_oracle(*fan_triangles(v, f))  # method 4 by an independent formula
     assert d.volume == pytest.approx(tv, rel=1e-12)
 
@@ -165,7 +191,7 @@ def test_the_vendored_double_torus_matches_method_4():
     diagonal = np.linalg.norm(np.ptp(v, axis=0))
     d = sq.convex_decomposition(mesh)
     p = sq.mass_properties(mesh)
-    check_pieces(d, p.volume, p.center_of_mass, diagonal)
+    check_pieces(d, mesh, p.volume, p.center_of_mass, diagonal)
     assert np.linalg.norm(d.center - p.center_of_mass) <= 1e-12 * diagonal
     # the polygons' own method 4 (their folded fans integrated) differs by their
     # non-planarity alone (2e-6 of the diagonal at most)
@@ -180,8 +206,9 @@ def test_polygons_are_fanned_from_a_vertex_where_the_centroid_fan_folds():
     outline = np.array(L_OUTLINE, dtype=np.float64)
     v = np.concatenate([np.c_[outline, np.zeros(6)], np.c_[outline, np.ones(6)]])
     sides = [[i, (i + 1) % 6, (i + 1) % 6 + 6, i + 6] for i in range(6)]
-    d = sq.convex_decomposition(sq.Mesh(v, [[5, 4, 3, 2, 1, 0], [6, 7, 8, 9, 10, 11], *sides]))
-    check_pieces(d, 3.0, [5 / 6, 5 / 6, 0.5], 3.0)
+    mesh = sq.Mesh(v, [[5, 4, 3, 2, 1, 0], [6, 7, 8, 9, 10, 11], *sides])
+    d = sq.convex_decomposition(mesh)
+    check_pieces(d, mesh, 3.0, [5 / 6, 5 / 6, 0.5], 3.0, exact_vertices=True)
     # the notched square is star-shaped from no point of its own: refused, named
     outline = np.array(U_OUTLINE, dtype=np.float64)
     v = np.concatenate([np.c_[outline, np.zeros(8)], np.c_[outline, np.ones(8)]])
@@ -283,7 +310,7 @@ def test_degenerate_face_is_named():
 def test_the_report_shows_method_3b(tmp_path):
     v, f = prism(U_OUTLINE, U_CAPS, 3.0)
     path = tmp_path / "notched_cube.off"
-    path.write_text(f"OFF\n{len(v)} {len(f)} 0\n" + "".join(f"{x!r} {y!r} {z!r}\n" for x, y, z in v)
+    path.write_text(f"OFF\n{len(v)} {len(f)} 0\n" + "".join(f"{float(x)!r} {float(y)!r} {float(z)!r}\n" for x, y, z in v)
                     + "".join(f"3 {a} {b} {c}\n" for a, b, c in f))
     result = run_cli("report", str(path))
     assert result.returncode == 0, result.stderr

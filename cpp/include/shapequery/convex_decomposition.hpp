@@ -35,6 +35,9 @@ struct ConvexDecomposition {
   /// Method 3b as the lecture states it: the volume-weighted mean of `surface_centers`.
   std::array<double, 3> surface_center{};
   double volume = 0;  ///< the sum of `volumes`: the solid's volume
+  /// Pieces dropped as slivers: a volume, from the rounded vertices, of at most
+  /// 1e-14 of the solid's (walls from edges reflex by a rounding error cut them).
+  index_t slivers = 0;
 
   index_t n_pieces() const { return static_cast<index_t>(volumes.size()); }
 };
