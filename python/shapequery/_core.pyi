@@ -141,6 +141,9 @@ class ConvexDecomposition:
     def centers(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
     @property
+    def slivers(self) -> int:
+        ...
+    @property
     def surface_center(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
     @property
