@@ -182,7 +182,7 @@ def star_fans(vertices, faces):
 
 
 def test_the_vendored_double_torus_matches_method_4():
-    # The closed vendored mesh small enough (220 polygons, genus 2; 11 s of CPU, 871 pieces),
+    # The closed vendored mesh small enough (220 polygons, genus 2; 13 s of CPU, 871 pieces),
     # triangulated here, so that method 4 integrates the very surface that is decomposed:
     # four of its non-convex faces fold when fanned about their centroid.
     data = load_data_mesh("cgal/double-torus-example.off")
@@ -193,10 +193,10 @@ def test_the_vendored_double_torus_matches_method_4():
     p = sq.mass_properties(mesh)
     check_pieces(d, mesh, p.volume, p.center_of_mass, diagonal)
     assert np.linalg.norm(d.center - p.center_of_mass) <= 1e-12 * diagonal
-    # the polygons' own method 4 (their folded fans integrated) differs by their
-    # non-planarity alone (2e-6 of the diagonal at most)
+    # the polygons' own method 4 integrates the four folded fans instead, which differ from
+    # the vertex fans by the faces' non-planarity (2e-6): 5.6e-10 diagonals measured
     polygons = sq.mass_properties(data.mesh())
-    assert np.linalg.norm(d.center - polygons.center_of_mass) <= 1e-7 * diagonal
+    assert np.linalg.norm(d.center - polygons.center_of_mass) <= 1e-8 * diagonal
     # the lecture's variant (method 2 on each piece) is an approximation, not the centre
     assert np.linalg.norm(d.surface_center - p.center_of_mass) > 1e-6 * diagonal
 
