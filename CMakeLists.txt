@@ -98,6 +98,8 @@ set_source_files_properties(cpp/src/regular_triangulation.cpp cpp/src/power_crus
   cpp/src/dual_shape.cpp PROPERTIES UNITY_GROUP regular_triangulation_3)
 set_source_files_properties(cpp/src/delaunay.cpp cpp/src/poles.cpp
   PROPERTIES UNITY_GROUP delaunay_triangulation_3)
+# convex_decomposition.cpp stays a unit of its own: Nef_polyhedron_3 over the exact kernel
+# costs 67 s of CPU and 1.7 GB to compile, and no other source includes those headers.
 set_target_properties(shapequery PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 add_library(shapequery::shapequery ALIAS shapequery)
 target_compile_features(shapequery PUBLIC cxx_std_17)
