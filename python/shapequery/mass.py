@@ -376,14 +376,18 @@ def convex_decomposition(mesh: MeshLike) -> ConvexDecomposition:
     Each piece is returned as the exact convex hull of its cell's vertices,
     rounded to double.
 
-    Cost: exact arithmetic on one core, dominated by the reflex edges. Measured
-    on two busy cores: a cube with a notch or an L-shape in milliseconds, an
-    icosphere of 1280 triangles (convex: one piece) in 0.5 s, tori of 64, 256
-    and 1024 triangles in 1, 6 and 28 s (49, 174 and 730 pieces), the genus-2
-    polygon mesh of 220 faces in 11 s (361 pieces), a 2880-triangle knot in
-    61 s (1639 pieces); memory stays below 200 MB at that size. Practical up to
-    about a thousand triangles of curved surface; larger curved meshes take
-    minutes. Convex meshes and boxy CAD shapes (few reflex edges) go further.
+    Cost: exact rational arithmetic on one core (the GIL released), dominated
+    by the reflex edges. Measured (CPU time, benchmarks/bench_convex_decomposition.py):
+    an L-shaped or notched prism in milliseconds; an icosphere of 1280
+    triangles (convex: one piece) 0.15 s; tori of 32, 128 and 512 planar quads
+    0.64, 5.5 and 27 s (62, 340 and 1292 pieces); the vendored genus-2 mesh of
+    220 polygons 13 s (871 pieces). About 40-50 ms per polygon of curved
+    surface, growing faster than linearly; peak memory about 115 MB at 512 quads.
+    Practical up to about a thousand polygons of curved surface (a minute);
+    beyond that, minutes. Convex meshes and boxy CAD shapes (few reflex edges)
+    go much further. The lecture's 3b (``surface_center``) is off by 1e-5 to
+    1e-3 diagonals on these; ``center`` agrees with :func:`mass_properties` to
+    rounding.
 
     Parameters
     ----------
