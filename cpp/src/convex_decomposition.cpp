@@ -47,7 +47,7 @@ Surface triangulate(const MeshView& mesh) {
   std::vector<Vec3> p;
   for (index_t f = 0; f < mesh.n_faces; ++f) {
     const index_t k = mesh.face_size(f);
-    const index_t* face = mesh.is_triangle_mesh() ? mesh.indices + 3 * f : mesh.indices + mesh.offsets[f];
+    const index_t* face = mesh.indices + (mesh.is_triangle_mesh() ? 3 * f : mesh.offsets[f]);
     if (k == 3) {
       s.triangles.insert(s.triangles.end(), face, face + 3);
       s.source.push_back(f);
@@ -55,7 +55,10 @@ Surface triangulate(const MeshView& mesh) {
     }
     p.clear();
     Vec3 c, newell;
-    for (index_t i = 0; i < k; ++i) p.push_back(detail::position(mesh.vertices, face[i])), c += p.back();
+    for (index_t i = 0; i < k; ++i) {
+      p.push_back(detail::position(mesh.vertices, face[i]));
+      c += p.back();
+    }
     c = (1.0 / static_cast<double>(k)) * c;
     for (index_t i = 0; i < k; ++i) newell += detail::cross(p[i] - c, p[(i + 1) % k] - c);
     // Every triangle (apex, p_i, p_i+1) turns the polygon's way: the fan is a star.
@@ -115,11 +118,13 @@ void require_embedded(const Surface& t) {
   const index_t n_points = static_cast<index_t>(t.vertices.size() / 3);
   std::vector<InexactMesh::Vertex_index> vertex(static_cast<std::size_t>(n_points));
   for (index_t v = 0; v < n_points; ++v)
-    vertex[v] = sm.add_vertex(Point(t.vertices[3 * v], t.vertices[3 * v + 1], t.vertices[3 * v + 2]));
+    vertex[v] = sm.add_vertex(Point(t.vertices[3 * v], t.vertices[3 * v + 1],
+                                    t.vertices[3 * v + 2]));
   const std::vector<index_t>& source = t.source;
   for (index_t f = 0; f < t.count(); ++f) {
     const index_t* tri = t.triangles.data() + 3 * f;
-    if (CGAL::collinear(sm.point(vertex[tri[0]]), sm.point(vertex[tri[1]]), sm.point(vertex[tri[2]])))
+    const auto& p = sm.points();
+    if (CGAL::collinear(p[vertex[tri[0]]], p[vertex[tri[1]]], p[vertex[tri[2]]]))
       throw InvalidInput("convex_decomposition needs non-degenerate faces; faces[" +
                          std::to_string(source[f]) + "] has zero area (collinear or repeated " +
                          "vertices)");
@@ -149,8 +154,9 @@ double signed_volume(const Surface& t, const std::vector<index_t>& triangles) {
   double six = 0;
   for (index_t f : triangles) {
     const index_t* tri = t.triangles.data() + 3 * f;
-    six += detail::dot(detail::position(v, tri[0]) - o,
-                       detail::cross(detail::position(v, tri[1]) - o, detail::position(v, tri[2]) - o));
+    const Vec3 a = detail::position(v, tri[0]) - o, b = detail::position(v, tri[1]) - o,
+               c = detail::position(v, tri[2]) - o;
+    six += detail::dot(a, detail::cross(b, c));
   }
   return six / 6;
 }

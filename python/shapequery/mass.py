@@ -407,8 +407,9 @@ def convex_decomposition(mesh: MeshLike) -> ConvexDecomposition:
     NotClosedError
         Boundary or non-manifold edges, or inconsistent orientation (the counts).
     InvalidInputError
-        A non-manifold vertex, a polygon that cannot be fanned, a zero-area face, two faces that intersect (each
-        named), or components oriented against each other other than as cavities.
+        A non-manifold vertex, a polygon that cannot be fanned, a zero-area
+        face, two faces that intersect (each named), or components oriented
+        against each other other than as cavities.
     DegenerateInputError
         No faces.
 

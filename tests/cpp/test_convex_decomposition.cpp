@@ -86,7 +86,8 @@ TEST_CASE("a tetrahedron is one piece; method 2 is its surface centroid, not its
     CHECK(d.center[i] == Approx(0).margin(1e-15));
     CHECK(d.surface_center[i] == Approx(0).margin(1e-15));
   }
-  const shapes::Soup right{{0, 0, 0, 3, 0, 0, 0, 2, 0, 0, 0, 1}, {}, {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3}};
+  const shapes::Soup right{
+      {0, 0, 0, 3, 0, 0, 0, 2, 0, 0, 0, 1}, {}, {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3}};
   const ConvexDecomposition r = convex_decomposition(right.view());
   CHECK(r.center[0] == Approx(0.75).epsilon(1e-14));  // the mean of the corners
   CHECK(r.surface_center[0] != Approx(0.75).epsilon(1e-3));

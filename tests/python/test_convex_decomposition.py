@@ -76,7 +76,8 @@ def check_pieces(d: sq.ConvexDecomposition, mesh: sq.Mesh, volume: float, center
     assert d.volumes.sum() == pytest.approx(volume, rel=1e-12)
     assert d.volume == pytest.approx(volume, rel=1e-12)
     np.testing.assert_allclose(d.center, center, atol=1e-12 * scale)
-    np.testing.assert_allclose(d.center, d.volumes @ d.centers / d.volumes.sum(), atol=1e-12 * scale)
+    np.testing.assert_allclose(d.center, d.volumes @ d.centers / d.volumes.sum(),
+                               atol=1e-12 * scale)
     np.testing.assert_allclose(d.surface_center, d.volumes @ d.surface_centers / d.volumes.sum(),
                                atol=1e-12 * scale)
 
@@ -214,8 +215,8 @@ def test_polygons_are_fanned_from_a_vertex_where_the_centroid_fan_folds():
     v = np.concatenate([np.c_[outline, np.zeros(8)], np.c_[outline, np.ones(8)]])
     sides = [[i, (i + 1) % 8, (i + 1) % 8 + 8, i + 8] for i in range(8)]
     faces = [list(range(7, -1, -1)), list(range(8, 16)), *sides]
-    with pytest.raises(sq.InvalidInputError, match=r"faces\[0\] \(8 vertices\) is star-shaped "
-                                                   "neither from its vertex centroid nor from a vertex"):
+    message = r"faces\[0\] \(8 vertices\) is star-shaped neither from its vertex centroid nor"
+    with pytest.raises(sq.InvalidInputError, match=message):
         sq.convex_decomposition(sq.Mesh(v, faces))
 
 
@@ -251,7 +252,7 @@ def two_cubes(offset):
 
 def test_bad_solids_raise_before_cgal():
     v, f = cube_triangles()
-    with pytest.raises(sq.NotClosedError, match=r"2 boundary edges|4 boundary edges|boundary edges"):
+    with pytest.raises(sq.NotClosedError, match="has 4 boundary edges, 0 non-manifold edges"):
         sq.convex_decomposition(sq.Mesh(v, f[2:]))  # a face (two triangles) missing
     with pytest.raises(sq.NotClosedError, match="inconsistently oriented"):
         sq.convex_decomposition(sq.Mesh(v, np.concatenate([f[:1, ::-1], f[1:]])))
@@ -270,8 +271,8 @@ def test_bad_solids_raise_before_cgal():
     with pytest.raises(sq.InvalidInputError, match=r"faces\[\d+\] and faces\[\d+\] intersect"):
         sq.convex_decomposition(two_cubes([1.0, 0.0, 0.0]))  # touching along a face, unshared
     flat = v.copy()
-    flat[7] = flat[3]  # the top corner (0, 1, 1) moved onto (1, 1, 1)... collapses faces
-    with pytest.raises(sq.InvalidInputError, match=r"faces\[\d+\] has zero area|intersect"):
+    flat[7] = flat[3]  # the corner (1, 1, 1) moved onto (0, 1, 1): triangle 6 is (2, 3, 7)
+    with pytest.raises(sq.InvalidInputError, match=r"faces\[6\] has zero area"):
         sq.convex_decomposition(sq.Mesh(flat, f))
     with pytest.raises(sq.DegenerateInputError, match="no faces"):
         sq.convex_decomposition(sq.Mesh(v, np.zeros((0, 3), dtype=np.int64)))
@@ -310,8 +311,9 @@ def test_degenerate_face_is_named():
 def test_the_report_shows_method_3b(tmp_path):
     v, f = prism(U_OUTLINE, U_CAPS, 3.0)
     path = tmp_path / "notched_cube.off"
-    path.write_text(f"OFF\n{len(v)} {len(f)} 0\n" + "".join(f"{float(x)!r} {float(y)!r} {float(z)!r}\n" for x, y, z in v)
-                    + "".join(f"3 {a} {b} {c}\n" for a, b, c in f))
+    rows = [f"{float(x)!r} {float(y)!r} {float(z)!r}" for x, y, z in v]
+    rows += [f"3 {a} {b} {c}" for a, b, c in f]
+    path.write_text(f"OFF\n{len(v)} {len(f)} 0\n" + "\n".join(rows) + "\n")
     result = run_cli("report", str(path))
     assert result.returncode == 0, result.stderr
     exact = next(line for line in result.stdout.splitlines() if "convex pieces (method 3b)" in line)
