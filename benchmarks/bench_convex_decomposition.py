@@ -31,6 +31,11 @@ from _common import loadavg, machine_line  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 CASES = ("icosphere3", "torus8x4", "torus16x8", "torus32x16", "double_torus", "torus48x24")
+# The agreement with method 4 that PASS asks for, in diagonals and relative volume. The
+# genus-2 mesh has four non-convex faces whose centroid fans fold: the decomposition fans
+# them from a vertex, method 4 integrates the folded fans, and the two surfaces differ by
+# those faces' non-planarity (2e-6): 5.6e-10 diagonals.
+TOLERANCE = {"double_torus": 1e-8}
 
 
 def make_mesh(case: str):
@@ -92,14 +97,15 @@ def run_coacd(case: str, threshold: float, out) -> None:
     p = sq.mass_properties(mesh)
     diagonal = float(np.linalg.norm(np.ptp(mesh.vertices, axis=0)))
     coacd.set_log_level("error")
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     parts = coacd.run_coacd(coacd.Mesh(v, f), threshold=threshold, seed=0)
-    wall = time.perf_counter() - start
+    wall, cpu = time.perf_counter() - start, time.process_time() - cpu
     hulls = [sq.convex_hull(np.asarray(pv)) for pv, _ in parts]
     volumes = np.array([h.volume for h in hulls])
-    centers = np.array([sq.mass_properties((h.vertices, h.triangles)).center_of_mass for h in hulls])
+    centers = np.array([sq.mass_properties((h.vertices, h.triangles)).center_of_mass
+                        for h in hulls])
     center = volumes @ centers / volumes.sum()
-    out.send({"seconds": wall, "pieces": len(parts),
+    out.send({"seconds": wall, "cpu": cpu, "pieces": len(parts),
               "peak_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
               "volume_excess": float(volumes.sum() / p.volume - 1),
               "error_3b": float(np.linalg.norm(center - p.center_of_mass) / diagonal)})
@@ -116,8 +122,10 @@ def in_child(target, *args):
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    parser.add_argument("--cases", default=",".join(CASES), help="comma-separated: " + ", ".join(CASES))
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawTextHelpFormatter)
+    parser.add_argument("--cases", default=",".join(CASES),
+                        help="comma-separated: " + ", ".join(CASES))
     parser.add_argument("--coacd-threshold", type=float, default=0.05,
                         help="CoACD's concavity threshold (its default 0.05)")
     parser.add_argument("--no-coacd", action="store_true", help="skip the peer")
@@ -134,8 +142,9 @@ def main(argv=None) -> int:
     header = (f"{'case':<14}{'faces':>6}{'tris':>6}{'pieces':>7}{'s':>8}{'cpu s':>8}{'MB':>6}"
               f"{'3b':>9}{'3b lect':>9}{'m1':>9}{'m2':>9}{'m3a':>9}")
     if have_coacd:
-        header += f" | {'coacd s':>8}{'pieces':>7}{'excess':>8}{'3b':>9}"
-    print("centroid errors against method 4, in bounding-box diagonals; 3b lect = method 2 per piece")
+        header += f" | {'coacd s':>8}{'cpu s':>8}{'pieces':>7}{'excess':>8}{'3b':>9}"
+    print("centroid errors against method 4, in bounding-box diagonals; "
+          "3b lect = method 2 per piece")
     print(header)
     results = {}
     for case in args.cases.split(","):
@@ -151,12 +160,15 @@ def main(argv=None) -> int:
         if have_coacd:
             c = in_child(run_coacd, case, args.coacd_threshold)
             results[case]["coacd"] = c
-            line += f" | {c['seconds']:>8.2f}{c['pieces']:>7}{c['volume_excess']:>8.1%}{c['error_3b']:>9.1e}"
+            line += (f" | {c['seconds']:>8.2f}{c['cpu']:>8.2f}{c['pieces']:>7}"
+                     f"{c['volume_excess']:>8.1%}{c['error_3b']:>9.1e}")
         print(line, flush=True)
-    ok = all(r["shapequery"].get("errors", {}).get("3b_exact", 1) <= 1e-12 and
-             r["shapequery"]["volume_rel"] <= 1e-12 for r in results.values())
-    print(("PASS" if ok else "FAIL") + ": the exact 3b centroid within 1e-12 diagonals of method 4, "
-          "the pieces' volume within 1e-12 of the solid's, on every case")
+    ok = all(r["shapequery"].get("errors", {}).get("3b_exact", 1) <= TOLERANCE.get(case, 1e-12)
+             and r["shapequery"].get("volume_rel", 1) <= TOLERANCE.get(case, 1e-12)
+             for case, r in results.items())
+    print(("PASS" if ok else "FAIL") + ": the exact 3b centroid within 1e-12 diagonals of "
+          "method 4, the pieces' volume within 1e-12 of the solid's, on every case (1e-8 on "
+          "double_torus, see TOLERANCE)")
     if args.json:
         Path(args.json).write_text(json.dumps(results, indent=1))
     return 0 if ok else 1
