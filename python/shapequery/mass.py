@@ -379,12 +379,12 @@ def convex_decomposition(mesh: MeshLike) -> ConvexDecomposition:
     Cost: exact rational arithmetic on one core (the GIL released), dominated
     by the reflex edges. Measured (CPU time, benchmarks/bench_convex_decomposition.py):
     an L-shaped or notched prism in milliseconds; an icosphere of 1280
-    triangles (convex: one piece) 0.15 s; tori of 32, 128 and 512 planar quads
-    0.64, 5.5 and 27 s (62, 340 and 1292 pieces); the vendored genus-2 mesh of
-    220 polygons 13 s (871 pieces). 20-60 ms per polygon of curved surface,
-    more per polygon as the mesh grows; peak memory 115 MB at 512 quads.
-    Practical up to about a thousand polygons of curved surface (a minute);
-    beyond that, minutes. Convex meshes and boxy CAD shapes (few reflex edges)
+    triangles (convex: one piece) 0.15 s; tori of 32, 128, 512 and 1152 planar
+    quads 0.64, 5.5, 27 and 103 s (62, 340, 1292 and 3163 pieces); the vendored
+    genus-2 mesh of 220 polygons 13 s (871 pieces). 20-90 ms per polygon of
+    curved surface, more per polygon as the mesh grows; peak memory 219 MB at
+    1152 quads. Practical up to about a thousand polygons of curved surface
+    (a minute or two); beyond that, minutes. Convex meshes and boxy CAD shapes (few reflex edges)
     go much further. The lecture's 3b (``surface_center``) is off by 2e-5 to
     1e-3 diagonals on these; ``center`` agrees with :func:`mass_properties` to
     rounding.
