@@ -49,7 +49,7 @@ struct ConvexDecomposition {
 /// are star-shaped. The mesh must be closed,
 /// edge- and vertex-manifold, consistently oriented (either way: an inward mesh
 /// is turned) and free of self-intersections and degenerate faces; all of it is
-/// checked before CGAL sees the mesh. Costly: exact arithmetic on one core, 20-60 ms
+/// checked before CGAL sees the mesh. Costly: exact arithmetic on one core, 20-90 ms
 /// of CPU per polygon of curved surface, more per polygon as the mesh grows (a
 /// 512-quad torus: 27 s, 1292 pieces); practical up to about a thousand such polygons.
 /// @throws NotClosed for boundary or non-manifold edges or inconsistent orientation
