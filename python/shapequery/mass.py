@@ -1,4 +1,5 @@
-"""Mass properties, centroids (the lecture's four methods) and point-in-solid tests."""
+"""Mass properties, centroids (the lecture's methods 1-4), convex decomposition and
+point-in-solid tests."""
 
 from __future__ import annotations
 
@@ -9,7 +10,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _core, _scale
-from ._mesh import as_mesh
+from ._mesh import Mesh, as_mesh
 from ._dask import is_dask_array, map_point_chunks
 from ._errors import InvalidInputError
 from ._typing import BoolArray, CentroidMethod, Closure, Float64Array, InsideMethod, MeshLike
@@ -26,9 +27,11 @@ from ._validate import (
 
 __all__ = [
     "Centroid",
+    "ConvexDecomposition",
     "MassProperties",
     "centroid",
     "contains",
+    "convex_decomposition",
     "mass_properties",
     "winding_number",
 ]
@@ -43,6 +46,7 @@ _METHOD = {
     "surface": _core.CentroidMethod.surface,
     "vertices": _core.CentroidMethod.vertices,
     "monte_carlo": _core.CentroidMethod.monte_carlo,
+    "convex_decomposition": _core.CentroidMethod.convex_decomposition,
 }
 
 
@@ -270,21 +274,26 @@ def centroid(
     Parameters
     ----------
     mesh : Mesh, trimesh.Trimesh, or (vertices, faces)
-    method : {"volume", "surface", "vertices", "monte_carlo"}, default "volume"
+    method : {"volume", "surface", "vertices", "monte_carlo", "convex_decomposition"}, default "volume"
         ``"vertices"`` (method 1): the mean of the vertices used by a face,
         skewed where vertices are dense. ``"surface"`` (method 2): the
         area-weighted mean of the faces' centroids, the centroid of a thin
         shell; any mesh, open or not. ``"monte_carlo"`` (method 3a): the mean
         of ``samples`` points drawn uniformly in the bounding box that
-        :func:`contains` finds inside, with its standard error. ``"volume"``
-        (method 4): the centre of mass of the solid, exact, from
-        :func:`mass_properties`.
+        :func:`contains` finds inside, with its standard error.
+        ``"convex_decomposition"`` (method 3b): the volume-weighted mean of the
+        exact centres of the convex pieces of :func:`convex_decomposition`,
+        which is the solid's centre of mass; costly (seconds for a few hundred
+        faces, see there), and the lecture's variant, method 2 on each piece,
+        is that function's ``surface_center``. ``"volume"`` (method 4): the
+        centre of mass of the solid, exact, from :func:`mass_properties`.
     samples : int, default 100000
         ``"monte_carlo"``: points drawn (at least 1).
     seed : int, default 0
         ``"monte_carlo"``: generator seed (a 64-bit mt19937); same seed, same answer.
     closure : {"manifold", "cycle", "none"}, default "manifold"
         ``"volume"``: the closure check of :func:`mass_properties`.
+        (``"convex_decomposition"`` always needs a closed manifold.)
 
     Returns
     -------
@@ -313,6 +322,136 @@ def centroid(
         standard_error=_readonly(d.standard_error),
         samples=int(d.samples),
         inside=int(d.inside),
+    )
+
+
+@dataclass(frozen=True)
+class ConvexDecomposition:
+    """The solid of a closed mesh as convex pieces (the lecture's centroid method 3b).
+
+    Attributes
+    ----------
+    pieces : tuple of Mesh
+        Closed convex triangle meshes, outward, over their own vertices (each
+        vertex an extreme point of its piece before rounding); their interiors
+        are disjoint and their union is the solid.
+    volumes : (k,) float64
+        Of every piece; they sum to ``volume``.
+    centers : (k, 3) float64
+        The exact centre of mass of every piece.
+    surface_centers : (k, 3) float64
+        The lecture's method 2 on every piece: the area-weighted mean of its
+        faces' centroids, the centre of its surface (equal to ``centers`` for a
+        centrally symmetric piece only).
+    center : (3,) float64
+        ``volumes @ centers / volume``: the solid's centre of mass.
+    surface_center : (3,) float64
+        ``volumes @ surface_centers / volume``: method 3b as the lecture states it,
+        an approximation.
+    volume : float
+        The solid's volume.
+    slivers : int
+        Pieces left out as slivers: of a volume, from their rounded vertices, at
+        most 1e-14 of the solid's. An edge that is reflex by a rounding error
+        (two faces of a rotated mesh that were coplanar) raises a wall like any
+        other, and walls meeting at such angles cut cells a rounding error
+        thick; the exact pieces of a floating-point mesh are therefore more, and
+        thinner, than its ideal shape needs.
+    """
+
+    pieces: tuple[Mesh, ...] = field(repr=False)
+    volumes: Float64Array
+    centers: Float64Array
+    surface_centers: Float64Array
+    center: Float64Array
+    surface_center: Float64Array
+    volume: float
+    slivers: int
+
+
+def convex_decomposition(mesh: MeshLike) -> ConvexDecomposition:
+    """Cut the solid a closed mesh bounds into convex pieces, exactly.
+
+    CGAL's Nef polyhedra over exact rationals and their ``convex_decomposition_3``
+    (Hachenberger 2009): walls are raised from every reflex edge (an edge whose
+    faces make more than 180 degrees inside the solid) until every cell is
+    convex, giving O(r^2) pieces for r reflex edges. Polygons are first fanned
+    about their vertex centroid (as :func:`mass_properties` integrates a
+    non-planar one; the fans of a planar polygon merge again), or, where that
+    fan folds (a non-convex polygon), about the first of their vertices from
+    which they are star-shaped; a non-planar polygon fanned so bounds a
+    slightly different solid from the one :func:`mass_properties` integrates.
+    Each piece is returned as the exact convex hull of its cell's vertices,
+    rounded to double.
+
+    Cost: exact rational arithmetic on one core (the GIL released), dominated
+    by the reflex edges. Measured (CPU time, benchmarks/bench_convex_decomposition.py):
+    an L-shaped or notched prism in milliseconds; an icosphere of 1280
+    triangles (convex: one piece) 0.15 s; tori of 32, 128, 512 and 1152 planar
+    quads 0.64, 5.5, 27 and 103 s (62, 340, 1292 and 3163 pieces); the vendored
+    genus-2 mesh of 220 polygons 13 s (871 pieces). 20-90 ms per polygon of
+    curved surface, more per polygon as the mesh grows; peak memory 219 MB at
+    1152 quads. Practical up to about a thousand polygons of curved surface
+    (a minute or two); beyond that, minutes. Convex meshes and boxy CAD shapes (few reflex edges)
+    go much further. The lecture's 3b (``surface_center``) is off by 2e-5 to
+    1e-3 diagonals on these; ``center`` agrees with :func:`mass_properties` to
+    rounding.
+
+    Parameters
+    ----------
+    mesh : Mesh, trimesh.Trimesh, or (vertices, faces)
+        Closed, edge- and vertex-manifold, consistently oriented (inward meshes
+        are turned), without self-intersections or zero-area faces. Several
+        components are fine, and a component wound against its enclosing one is
+        a cavity. A polygon star-shaped from neither its vertex centroid nor
+        one of its vertices is refused: triangulate it first.
+
+    Returns
+    -------
+    ConvexDecomposition
+
+    Raises
+    ------
+    NotClosedError
+        Boundary or non-manifold edges, or inconsistent orientation (the counts).
+    InvalidInputError
+        A non-manifold vertex, a polygon that cannot be fanned, a zero-area
+        face, two faces that intersect (each named), or components oriented
+        against each other other than as cavities.
+    DegenerateInputError
+        No faces.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import shapequery as sq
+    >>> # an L prism: the 2 x 2 square without its quarter x > 1, y > 1, one unit thick
+    >>> v = [[0, 0, 0], [2, 0, 0], [2, 1, 0], [1, 1, 0], [1, 2, 0], [0, 2, 0]]
+    >>> v += [[x, y, 1] for x, y, _ in v]
+    >>> faces = [[5, 4, 3, 2, 1, 0], [6, 7, 8, 9, 10, 11]]  # the L-shaped bottom and top
+    >>> faces += [[i, (i + 1) % 6, (i + 1) % 6 + 6, i + 6] for i in range(6)]
+    >>> d = sq.convex_decomposition(sq.Mesh(v, faces))
+    >>> len(d.pieces), round(d.volume, 12), d.center.round(12).tolist()
+    (2, 3.0, [0.833333333333, 0.833333333333, 0.5])
+    """
+    m = as_mesh(mesh)
+    d = _core.convex_decomposition(*m._core_args)
+    vertices, triangles = np.asarray(d.vertices), np.asarray(d.triangles)
+    vertex_offsets, triangle_offsets = np.asarray(d.vertex_offsets), np.asarray(d.triangle_offsets)
+    pieces = tuple(
+        Mesh(vertices[vertex_offsets[i]:vertex_offsets[i + 1]].copy(),
+             triangles[triangle_offsets[i]:triangle_offsets[i + 1]] - vertex_offsets[i])
+        for i in range(len(vertex_offsets) - 1)
+    )
+    return ConvexDecomposition(
+        pieces=pieces,
+        volumes=_readonly(np.asarray(d.volumes)),
+        centers=_readonly(np.asarray(d.centers)),
+        surface_centers=_readonly(np.asarray(d.surface_centers)),
+        center=_readonly(np.asarray(d.center)),
+        surface_center=_readonly(np.asarray(d.surface_center)),
+        volume=float(d.volume),
+        slivers=int(d.slivers),
     )
 
 
