@@ -65,7 +65,9 @@ for kind in "${kinds[@]}"; do
     build_tree thread "-fsanitize=thread"
     # TBB is not instrumented: the synchronisation of its tasks (CGAL's parallel
     # sort and Delaunay) is invisible to TSan. Our own threads (parallel_for) are.
-    printf 'called_from_lib:libtbb.so.12\ncalled_from_lib:libtbbmalloc.so.2\nrace:tbb::detail::\n' \
+    # At exit, libtbbmalloc's finaliser unlocks a mutex it has destroyed.
+    printf '%s\n' called_from_lib:libtbb.so.12 called_from_lib:libtbbmalloc.so.2 \
+      'race:tbb::detail::' mutex:__cxa_finalize \
       >"$build/thread/tsan.supp"
     export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$build/thread/tsan.supp"
     # Four workers on any machine, so that every parallel path runs threaded.
