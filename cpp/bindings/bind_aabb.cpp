@@ -7,7 +7,8 @@ void bind_aabb(py::module_& m) {
   m.def(
       "aabb",
       [](const CArray<double>& points) {
-        const PointsView view = as_points_view(points, "points");
+        Snapshot snapshot;
+        const PointsView view = as_points_view(snapshot, points, "points");
         return without_gil([&] { return aabb(view); });
       },
       py::arg("points").noconvert());

@@ -11,7 +11,8 @@ void bind_angle_deficits(py::module_& m) {
       "angle_deficits",
       [](const CArray<double>& vertices, const std::optional<CArray<std::int64_t>>& offsets,
          const CArray<std::int64_t>& indices, BoundaryRule boundary) {
-        const MeshView mesh = as_mesh_view(vertices, offsets, indices);
+        Snapshot snapshot;
+        const MeshView mesh = as_mesh_view(snapshot, vertices, offsets, indices);
         return to_numpy(without_gil([&] { return angle_deficits(mesh, {boundary}); }));
       },
       SHAPEQUERY_MESH_ARGS, py::arg("boundary"));

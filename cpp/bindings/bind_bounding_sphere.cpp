@@ -10,7 +10,8 @@ void bind_bounding_sphere(py::module_& m) {
   m.def(
       "bounding_sphere",
       [](const CArray<double>& points, SphereMethod method) {
-        const PointsView view = as_points_view(points, "points");
+        Snapshot snapshot;
+        const PointsView view = as_points_view(snapshot, points, "points");
         return without_gil([&] { return bounding_sphere(view, {method}); });
       },
       py::arg("points").noconvert(), py::arg("method"));

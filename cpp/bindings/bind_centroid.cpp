@@ -14,7 +14,8 @@ void bind_centroid(py::module_& m) {
       [](const CArray<double>& vertices, const std::optional<CArray<std::int64_t>>& offsets,
          const CArray<std::int64_t>& indices, CentroidMethod method, index_t samples,
          std::uint64_t seed, Closure closure) {
-        const MeshView mesh = as_mesh_view(vertices, offsets, indices);
+        Snapshot snapshot;
+        const MeshView mesh = as_mesh_view(snapshot, vertices, offsets, indices);
         return without_gil([&] { return centroid(mesh, {method, samples, seed, closure}); });
       },
       SHAPEQUERY_MESH_ARGS, py::arg("method"), py::arg("samples"), py::arg("seed"),

@@ -13,8 +13,9 @@ void bind_contains(py::module_& m) {
       [](const CArray<double>& vertices, const std::optional<CArray<std::int64_t>>& offsets,
          const CArray<std::int64_t>& indices, const CArray<double>& points, InsideMethod method,
          double beta) {
-        const MeshView mesh = as_mesh_view(vertices, offsets, indices);
-        const PointsView view = as_points_view(points, "points");
+        Snapshot snapshot;
+        const MeshView mesh = as_mesh_view(snapshot, vertices, offsets, indices);
+        const PointsView view = as_points_view(snapshot, points, "points");
         // uint8 0/1; the Python layer views it as bool without a copy
         return to_numpy(without_gil([&] { return contains(mesh, view, {method, beta}); }));
       },

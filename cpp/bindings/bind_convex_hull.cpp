@@ -10,7 +10,8 @@ void bind_convex_hull(py::module_& m) {
   m.def(
       "convex_hull",
       [](const CArray<double>& points, HullMethod method, bool merge_coplanar) {
-        const PointsView view = as_points_view(points, "points");
+        Snapshot snapshot;
+        const PointsView view = as_points_view(snapshot, points, "points");
         return without_gil([&] { return convex_hull(view, {method, merge_coplanar}); });
       },
       py::arg("points").noconvert(), py::arg("method"), py::arg("merge_coplanar"));

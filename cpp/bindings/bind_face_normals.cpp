@@ -8,7 +8,8 @@ void bind_face_normals(py::module_& m) {
       "face_normals",
       [](const CArray<double>& vertices, const std::optional<CArray<std::int64_t>>& offsets,
          const CArray<std::int64_t>& indices) {
-        const MeshView mesh = as_mesh_view(vertices, offsets, indices);
+        Snapshot snapshot;
+        const MeshView mesh = as_mesh_view(snapshot, vertices, offsets, indices);
         return to_numpy(without_gil([&] { return face_normals(mesh); }));
       },
       SHAPEQUERY_MESH_ARGS);
@@ -16,7 +17,8 @@ void bind_face_normals(py::module_& m) {
       "face_areas",
       [](const CArray<double>& vertices, const std::optional<CArray<std::int64_t>>& offsets,
          const CArray<std::int64_t>& indices) {
-        const MeshView mesh = as_mesh_view(vertices, offsets, indices);
+        Snapshot snapshot;
+        const MeshView mesh = as_mesh_view(snapshot, vertices, offsets, indices);
         return to_numpy(without_gil([&] { return face_areas(mesh); }));
       },
       SHAPEQUERY_MESH_ARGS);

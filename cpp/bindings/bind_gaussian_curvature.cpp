@@ -11,7 +11,8 @@ void bind_gaussian_curvature(py::module_& m) {
       "gaussian_curvature",
       [](const CArray<double>& vertices, const std::optional<CArray<std::int64_t>>& offsets,
          const CArray<std::int64_t>& indices, VertexArea area, BoundaryRule boundary) {
-        const MeshView mesh = as_mesh_view(vertices, offsets, indices);
+        Snapshot snapshot;
+        const MeshView mesh = as_mesh_view(snapshot, vertices, offsets, indices);
         return to_numpy(
             without_gil([&] { return gaussian_curvature(mesh, {area, boundary}); }));
       },
@@ -20,7 +21,8 @@ void bind_gaussian_curvature(py::module_& m) {
       "vertex_areas",
       [](const CArray<double>& vertices, const std::optional<CArray<std::int64_t>>& offsets,
          const CArray<std::int64_t>& indices, VertexArea area) {
-        const MeshView mesh = as_mesh_view(vertices, offsets, indices);
+        Snapshot snapshot;
+        const MeshView mesh = as_mesh_view(snapshot, vertices, offsets, indices);
         return to_numpy(without_gil([&] { return vertex_areas(mesh, area); }));
       },
       SHAPEQUERY_MESH_ARGS, py::arg("area"));

@@ -13,7 +13,8 @@ void bind_mass_properties(py::module_& m) {
       [](const CArray<double>& vertices, const std::optional<CArray<std::int64_t>>& offsets,
          const CArray<std::int64_t>& indices, double density, Closure closure,
          bool per_component) {
-        const MeshView mesh = as_mesh_view(vertices, offsets, indices);
+        Snapshot snapshot;
+        const MeshView mesh = as_mesh_view(snapshot, vertices, offsets, indices);
         return without_gil(
             [&] { return mass_properties(mesh, {density, closure, per_component}); });
       },

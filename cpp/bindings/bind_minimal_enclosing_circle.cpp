@@ -7,7 +7,8 @@ void bind_minimal_enclosing_circle(py::module_& m) {
   m.def(
       "minimal_enclosing_circle",
       [](const CArray<double>& points) {
-        const PointsView view = as_points_view(points, "points", {2});
+        Snapshot snapshot;
+        const PointsView view = as_points_view(snapshot, points, "points", {2});
         return without_gil([&] { return minimal_enclosing_circle(view); });
       },
       py::arg("points").noconvert());

@@ -12,7 +12,8 @@ void bind_oriented_bounding_box(py::module_& m) {
   m.def(
       "oriented_bounding_box",
       [](const CArray<double>& points, BoxMethod method) {
-        const PointsView view = as_points_view(points, "points");
+        Snapshot snapshot;
+        const PointsView view = as_points_view(snapshot, points, "points");
         return without_gil([&] { return oriented_bounding_box(view, {method}); });
       },
       py::arg("points").noconvert(), py::arg("method"));

@@ -7,7 +7,8 @@ void bind_poles(py::module_& m) {
   m.def(
       "poles",
       [](const CArray<double>& points, int threads, double box_scale) {
-        const PointsView view = as_points_view(points, "points");
+        Snapshot snapshot;
+        const PointsView view = as_points_view(snapshot, points, "points");
         return without_gil([&] { return poles(view, {threads, box_scale}); });
       },
       py::arg("points").noconvert(), py::arg("threads"), py::arg("box_scale"));

@@ -9,8 +9,9 @@ void bind_power_diagram(py::module_& m) {
       [](const CArray<double>& points, const CArray<double>& weights, int threads,
          const std::optional<CArray<double>>& lo, const std::optional<CArray<double>>& hi,
          const std::optional<CArray<double>>& halfspaces) {
-        const PointsView view = as_points_view(points, "points", {2, 3});
-        const WeightsView w = vector_of(weights, view.n, "weights", "point");
+        Snapshot snapshot;
+        const PointsView view = as_points_view(snapshot, points, "points", {2, 3});
+        const WeightsView w = vector_of(snapshot, weights, view.n, "weights", "point");
         const VoronoiOptions options = voronoi_options(threads, lo, hi, halfspaces, view.dim);
         return without_gil([&] { return power_diagram(view, w, options); });
       },

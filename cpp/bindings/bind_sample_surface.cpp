@@ -8,7 +8,8 @@ void bind_sample_surface(py::module_& m) {
       "sample_surface",
       [](const CArray<double>& vertices, const std::optional<CArray<std::int64_t>>& offsets,
          const CArray<std::int64_t>& indices, index_t count, std::uint64_t seed) {
-        const MeshView mesh = as_mesh_view(vertices, offsets, indices);
+        Snapshot snapshot;
+        const MeshView mesh = as_mesh_view(snapshot, vertices, offsets, indices);
         return without_gil([&] { return sample_surface(mesh, count, {seed}); });
       },
       SHAPEQUERY_MESH_ARGS, py::arg("count"), py::arg("seed"));

@@ -8,7 +8,8 @@ void bind_topology(py::module_& m) {
       "topology",
       [](const CArray<double>& vertices, const std::optional<CArray<std::int64_t>>& offsets,
          const CArray<std::int64_t>& indices) {
-        const MeshView mesh = as_mesh_view(vertices, offsets, indices);
+        Snapshot snapshot;
+        const MeshView mesh = as_mesh_view(snapshot, vertices, offsets, indices);
         return without_gil([&] { return topology(mesh); });
       },
       SHAPEQUERY_MESH_ARGS);

@@ -7,8 +7,9 @@ void bind_union_distance(py::module_& m) {
   m.def(
       "union_distance",
       [](const CArray<double>& centers, const CArray<double>& radii, const CArray<double>& points) {
-        const BallsView balls = as_balls_view(centers, radii);
-        const PointsView p = as_points_view(points, "points");
+        Snapshot snapshot;
+        const BallsView balls = as_balls_view(snapshot, centers, radii);
+        const PointsView p = as_points_view(snapshot, points, "points");
         return to_numpy(without_gil([&] { return union_distance(balls, p); }));
       },
       py::arg("centers").noconvert(), py::arg("radii").noconvert(), py::arg("points").noconvert());
@@ -16,8 +17,9 @@ void bind_union_distance(py::module_& m) {
       "union_boundary_distance",
       [](const CArray<double>& centers, const CArray<double>& radii, const CArray<double>& samples,
          std::int64_t per_ball, std::uint64_t seed) {
-        const BallsView balls = as_balls_view(centers, radii);
-        const PointsView s = as_points_view(samples, "samples");
+        Snapshot snapshot;
+        const BallsView balls = as_balls_view(snapshot, centers, radii);
+        const PointsView s = as_points_view(snapshot, samples, "samples");
         return without_gil([&] { return union_boundary_distance(balls, s, {per_ball, seed}); });
       },
       py::arg("centers").noconvert(), py::arg("radii").noconvert(),

@@ -11,7 +11,8 @@ void bind_union_volume(py::module_& m) {
       "union_volume",
       [](const CArray<double>& centers, const CArray<double>& radii, UnionVolumeMethod method,
          std::int64_t samples, std::uint64_t seed, int threads) {
-        const BallsView balls = as_balls_view(centers, radii);
+        Snapshot snapshot;
+        const BallsView balls = as_balls_view(snapshot, centers, radii);
         return without_gil(
             [&] { return union_volume(balls, {method, samples, seed, threads}); });
       },

@@ -13,7 +13,8 @@ void bind_vertex_normals(py::module_& m) {
       "vertex_normals",
       [](const CArray<double>& vertices, const std::optional<CArray<std::int64_t>>& offsets,
          const CArray<std::int64_t>& indices, NormalWeighting weighting) {
-        const MeshView mesh = as_mesh_view(vertices, offsets, indices);
+        Snapshot snapshot;
+        const MeshView mesh = as_mesh_view(snapshot, vertices, offsets, indices);
         return to_numpy(without_gil([&] { return vertex_normals(mesh, {weighting}); }));
       },
       SHAPEQUERY_MESH_ARGS, py::arg("weighting"));

@@ -9,7 +9,8 @@ void bind_voronoi(py::module_& m) {
       [](const CArray<double>& points, int threads, const std::optional<CArray<double>>& lo,
          const std::optional<CArray<double>>& hi,
          const std::optional<CArray<double>>& halfspaces) {
-        const PointsView view = as_points_view(points, "points", {2, 3});
+        Snapshot snapshot;
+        const PointsView view = as_points_view(snapshot, points, "points", {2, 3});
         const VoronoiOptions options = voronoi_options(threads, lo, hi, halfspaces, view.dim);
         return without_gil([&] { return voronoi(view, options); });
       },

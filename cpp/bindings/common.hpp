@@ -1,7 +1,8 @@
-// Conversions shared by the bindings: numpy arrays in as views (no copy, no
-// cast: the Python layer canonicalises), owning results out without a copy:
-// a result record becomes a Python object of its bound class (records.cpp),
-// whose array properties are numpy views of the record's own storage.
+// Conversions shared by the bindings: numpy arrays in (no cast: the Python layer
+// canonicalises) as views when no one can write them during the call and as copies
+// otherwise (Snapshot), owning results out without a copy: a result record becomes a
+// Python object of its bound class (records.cpp), whose array properties are read-only
+// numpy views of the record's own storage.
 #pragma once
 
 #include <pybind11/numpy.h>
@@ -10,7 +11,9 @@
 
 #include <array>
 #include <cstdint>
+#include <cstring>
 #include <initializer_list>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -48,11 +51,54 @@ py::array_t<T> to_numpy(Matrix<T, Cols>&& matrix) {
   return to_numpy(std::move(matrix.data), {rows, static_cast<py::ssize_t>(Cols)});
 }
 
-/// A numpy array over `data` without a copy; `owner` (the Python object that
-/// holds the record) becomes its base, so the storage lives as long as the array.
+/// The name of the capsules that own memory no one can write: the storage of a
+/// result record (handed out only as read-only views) or a copy made by freeze().
+inline constexpr const char* frozen_owner = "shapequery.frozen";
+
+/// True when no one can write `array`'s memory while the core reads it: a read-only
+/// array over a bytes object or a frozen capsule. An ndarray that owns its memory does
+/// not count, read-only or not: anyone can set its flag back, and views of it taken
+/// before stay writeable.
+inline bool is_frozen(const py::array& array) {
+  if (array.writeable()) return false;
+  py::object base = array.base();
+  while (base && py::isinstance<py::array>(base)) {  // a view of a view: find the owner
+    const auto owner = py::reinterpret_borrow<py::array>(base);
+    if (owner.owndata()) return false;
+    base = owner.base();
+  }
+  return base && (PyBytes_CheckExact(base.ptr()) || PyCapsule_IsValid(base.ptr(), frozen_owner));
+}
+
+/// The memory one core call reads: every array argument itself when it is frozen, else
+/// a copy taken here, with the GIL held. Another thread that writes the caller's arrays
+/// during the call changes nothing the core sees, so a check the core makes in one pass
+/// holds for all its later passes.
+class Snapshot {
+ public:
+  template <class T>
+  const T* operator()(const CArray<T>& array) {
+    const auto n = static_cast<std::size_t>(array.size());
+    if (n == 0 || is_frozen(array)) return array.data();
+    std::shared_ptr<T[]> copy(new T[n]);
+    std::memcpy(copy.get(), array.data(), n * sizeof(T));
+    copies_.push_back(copy);
+    return copy.get();
+  }
+
+ private:
+  std::vector<std::shared_ptr<const void>> copies_;
+};
+
+/// A read-only numpy array over `data` without a copy; its base, a frozen capsule,
+/// keeps `owner` (the Python object that holds the record) alive as long as the array.
 template <class T>
 py::array_t<T> view_of(const py::handle& owner, const T* data, std::vector<py::ssize_t> shape) {
-  return py::array_t<T>(std::move(shape), data, owner);
+  auto* keep = new py::object(py::reinterpret_borrow<py::object>(owner));
+  py::capsule base(keep, frozen_owner, [](void* p) { delete static_cast<py::object*>(p); });
+  py::array_t<T> view(std::move(shape), data, base);
+  view.attr("setflags")(py::arg("write") = false);
+  return view;
 }
 
 // pybind11's classes are hidden; a class derived from one must be too.
@@ -119,8 +165,8 @@ class SHAPEQUERY_HIDDEN RecordClass : public py::class_<Record> {
 };
 
 /// Checks dimensions only (contents are checked by the core's check_mesh) and
-/// returns a view over the caller's memory; the arrays must outlive the call.
-inline MeshView as_mesh_view(const CArray<double>& vertices,
+/// returns a view over `snapshot`'s memory for the arrays.
+inline MeshView as_mesh_view(Snapshot& snapshot, const CArray<double>& vertices,
                              const std::optional<CArray<std::int64_t>>& offsets,
                              const CArray<std::int64_t>& indices) {
   if (vertices.ndim() != 2 || vertices.shape(1) != 3)
@@ -128,25 +174,26 @@ inline MeshView as_mesh_view(const CArray<double>& vertices,
   if (!offsets) {
     if (indices.ndim() != 2 || indices.shape(1) != 3)
       throw InvalidInput("faces must have shape (m, 3) when offsets is None");
-    return triangle_mesh_view(vertices.data(), vertices.shape(0), indices.data(),
+    return triangle_mesh_view(snapshot(vertices), vertices.shape(0), snapshot(indices),
                               indices.shape(0));
   }
   if (offsets->ndim() != 1 || offsets->shape(0) < 1)
     throw InvalidInput("offsets must have shape (m + 1,)");
   if (indices.ndim() != 1) throw InvalidInput("indices must be one-dimensional");
   const index_t n_faces = offsets->shape(0) - 1;
-  const index_t last = offsets->data()[n_faces];
+  const std::int64_t* offset = snapshot(*offsets);
+  const index_t last = offset[n_faces];
   if (last != indices.shape(0))
     throw InvalidInput("offsets[-1] must equal len(indices) = " +
                        std::to_string(indices.shape(0)) + ", got " + std::to_string(last));
-  return polygon_mesh_view(vertices.data(), vertices.shape(0), offsets->data(), indices.data(),
+  return polygon_mesh_view(snapshot(vertices), vertices.shape(0), offset, snapshot(indices),
                            n_faces);
 }
 
 /// A view of an (n, 2) or (n, 3) float64 array (`dims` lists the allowed
 /// column counts); contents are checked by the core's check_points.
-inline PointsView as_points_view(const CArray<double>& points, const char* name,
-                                 std::initializer_list<int> dims = {3}) {
+inline PointsView as_points_view(Snapshot& snapshot, const CArray<double>& points,
+                                 const char* name, std::initializer_list<int> dims = {3}) {
   bool ok = points.ndim() == 2;
   if (ok) {
     ok = false;
@@ -157,25 +204,27 @@ inline PointsView as_points_view(const CArray<double>& points, const char* name,
     for (int d : dims) allowed += (allowed.empty() ? "" : " or ") + std::to_string(d);
     throw InvalidInput(std::string(name) + " must have shape (n, " + allowed + ")");
   }
-  return points_view(points.data(), points.shape(0), static_cast<int>(points.shape(1)));
+  return points_view(snapshot(points), points.shape(0), static_cast<int>(points.shape(1)));
 }
 
 /// A view of a 1-D array with one entry per point, ball or pole (`per` names
 /// it, as in the core's check_length message); `n` is the required length.
 template <class T>
-VectorView<T> vector_of(const CArray<T>& values, index_t n, const char* name, const char* per) {
+VectorView<T> vector_of(Snapshot& snapshot, const CArray<T>& values, index_t n, const char* name,
+                        const char* per) {
   if (values.ndim() != 1)
     throw InvalidInput(std::string(name) + " must have shape (" + std::to_string(n) +
                        ",): one entry per " + per + ", got " + std::to_string(values.ndim()) +
                        " dimensions");
   check_length(name, n, per, values.shape(0));
-  return VectorView<T>{values.data(), values.shape(0)};
+  return VectorView<T>{snapshot(values), values.shape(0)};
 }
 
 /// Balls from (n, 3) centres and (n,) radii.
-inline BallsView as_balls_view(const CArray<double>& centers, const CArray<double>& radii) {
-  const PointsView c = as_points_view(centers, "centers");
-  return BallsView{c, vector_of(radii, c.n, "radii", "center")};
+inline BallsView as_balls_view(Snapshot& snapshot, const CArray<double>& centers,
+                               const CArray<double>& radii) {
+  const PointsView c = as_points_view(snapshot, centers, "centers");
+  return BallsView{c, vector_of(snapshot, radii, c.n, "radii", "center")};
 }
 
 /// Runs fn() with the GIL released; the core touches no Python objects.

@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AxisAlignedBox', 'Ball', 'BoundaryRule', 'BoxMethod', 'Centroid', 'CentroidMethod', 'Circle', 'ClippedCells', 'Closure', 'ConvexHull', 'Cylinder', 'HullMethod', 'InsideMethod', 'MassProperties', 'MassPropertiesResult', 'NormalWeighting', 'OrientedBox', 'Poles', 'PowerCrust', 'PowerDiagram', 'SimplicialComplex', 'SphereMethod', 'SurfaceSamples', 'Topology', 'Triangulation', 'UnionBoundaryDistance', 'UnionVolume', 'UnionVolumeMethod', 'VertexArea', 'aabb', 'angle_deficits', 'bounding_cylinder', 'bounding_sphere', 'centroid', 'check_mesh', 'contains', 'convex_hull', 'delaunay', 'dual_shape', 'face_areas', 'face_normals', 'gaussian_curvature', 'in_convex_hull', 'locate', 'mass_properties', 'minimal_enclosing_ball', 'minimal_enclosing_ball_of_balls', 'minimal_enclosing_circle', 'oriented_bounding_box', 'poles', 'power_crust', 'power_diagram', 'regular_triangulation', 'sample_surface', 'topology', 'union_boundary_distance', 'union_distance', 'union_volume', 'vertex_areas', 'vertex_normals', 'voronoi', 'winding_number']
+__all__: list[str] = ['AxisAlignedBox', 'Ball', 'BoundaryRule', 'BoxMethod', 'Centroid', 'CentroidMethod', 'Circle', 'ClippedCells', 'Closure', 'ConvexHull', 'Cylinder', 'HullMethod', 'InsideMethod', 'MassProperties', 'MassPropertiesResult', 'NormalWeighting', 'OrientedBox', 'Poles', 'PowerCrust', 'PowerDiagram', 'SimplicialComplex', 'SphereMethod', 'SurfaceSamples', 'Topology', 'Triangulation', 'UnionBoundaryDistance', 'UnionVolume', 'UnionVolumeMethod', 'VertexArea', 'aabb', 'angle_deficits', 'bounding_cylinder', 'bounding_sphere', 'centroid', 'check_mesh', 'contains', 'convex_hull', 'delaunay', 'dual_shape', 'face_areas', 'face_normals', 'freeze', 'gaussian_curvature', 'in_convex_hull', 'locate', 'mass_properties', 'minimal_enclosing_ball', 'minimal_enclosing_ball_of_balls', 'minimal_enclosing_circle', 'oriented_bounding_box', 'poles', 'power_crust', 'power_diagram', 'regular_triangulation', 'sample_surface', 'topology', 'union_boundary_distance', 'union_distance', 'union_volume', 'vertex_areas', 'vertex_normals', 'voronoi', 'winding_number']
 class AxisAlignedBox:
     @property
     def lower(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -847,6 +847,8 @@ def dual_shape(centers: numpy.typing.NDArray[numpy.float64], radii: numpy.typing
 def face_areas(vertices: numpy.typing.NDArray[numpy.float64], offsets: numpy.typing.NDArray[numpy.int64] | None, indices: numpy.typing.NDArray[numpy.int64]) -> numpy.typing.NDArray[numpy.float64]:
     ...
 def face_normals(vertices: numpy.typing.NDArray[numpy.float64], offsets: numpy.typing.NDArray[numpy.int64] | None, indices: numpy.typing.NDArray[numpy.int64]) -> numpy.typing.NDArray[numpy.float64]:
+    ...
+def freeze(array: numpy.ndarray, dtype: numpy.dtype[typing.Any]) -> numpy.ndarray:
     ...
 def gaussian_curvature(vertices: numpy.typing.NDArray[numpy.float64], offsets: numpy.typing.NDArray[numpy.int64] | None, indices: numpy.typing.NDArray[numpy.int64], area: VertexArea, boundary: BoundaryRule) -> numpy.typing.NDArray[numpy.float64]:
     ...

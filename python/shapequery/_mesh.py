@@ -9,20 +9,13 @@ from numpy.typing import ArrayLike
 
 from . import _core
 from ._errors import InvalidInputError
-from ._typing import AnyArray, Float64Array, HasVerticesAndFaces, Int64Array, MeshLike
-from ._validate import faces_to_arrays, float_array, index_array
+from ._typing import Float64Array, HasVerticesAndFaces, Int64Array, MeshLike
+from ._validate import faces_to_arrays, float_array, frozen, index_array
 
 if TYPE_CHECKING:
     import trimesh
 
 __all__ = ["Mesh", "as_mesh"]
-
-
-def _frozen(array: AnyArray) -> AnyArray:
-    # A read-only view: the caller's array keeps its own flags, nothing is copied.
-    view = array.view()
-    view.flags.writeable = False
-    return view
 
 
 class Mesh:
@@ -38,8 +31,12 @@ class Mesh:
 
     Notes
     -----
-    Canonical input (C-contiguous float64 vertices and int64 faces) is used
-    without a copy; the mesh holds read-only views. Polygons are stored in CSR
+    The mesh owns its arrays: read-only, over memory no one else can write, so
+    that no thread can change them while a query reads them. It copies the
+    caller's arrays once, converting them if needed (changing them afterwards
+    does not change the mesh), and uses without a copy the arrays of a Mesh or
+    of a result record (``ConvexHull.triangles``, ...), which are frozen the
+    same way. Polygons are stored in CSR
     form (``offsets``, ``indices``); a mesh whose faces are all triangles is
     stored as an (m, 3) array, the fast path of every query. The contents are
     checked on construction: non-finite coordinates, indices outside ``[0, n)``
@@ -60,22 +57,22 @@ class Mesh:
     _indices: Int64Array
 
     def __init__(self, vertices: ArrayLike, faces: ArrayLike) -> None:
-        offsets, indices = faces_to_arrays(faces)
-        self._init(float_array(vertices, "vertices"), offsets, indices)
+        offsets, indices = faces_to_arrays(faces, frozen=True)
+        self._init(float_array(vertices, "vertices", frozen=True), offsets, indices)
 
     @classmethod
     def from_csr(cls, vertices: ArrayLike, offsets: ArrayLike, indices: ArrayLike) -> Mesh:
         """A polygon mesh from CSR arrays: face f is ``indices[offsets[f]:offsets[f + 1]]``."""
         mesh = cls.__new__(cls)
-        offsets = index_array(offsets, "offsets", ndim=1)
-        indices = index_array(indices, "indices", ndim=1)
+        offsets = index_array(offsets, "offsets", ndim=1, frozen=True)
+        indices = index_array(indices, "indices", ndim=1, frozen=True)
         if offsets.shape[0] < 1:
             raise InvalidInputError("offsets must have shape (m + 1,), got (0,)")
         if offsets[-1] != indices.shape[0]:
             raise InvalidInputError(
                 f"offsets[-1] must equal len(indices) = {indices.shape[0]}, got {offsets[-1]}"
             )
-        mesh._init(float_array(vertices, "vertices"), offsets, indices)
+        mesh._init(float_array(vertices, "vertices", frozen=True), offsets, indices)
         return mesh
 
     @classmethod
@@ -92,14 +89,17 @@ class Mesh:
     def _init(
         self, vertices: Float64Array, offsets: Int64Array | None, indices: Int64Array
     ) -> None:
+        # checked after freezing: what the core checks is what every query reads
+        vertices, indices = frozen(vertices), frozen(indices)
+        offsets = None if offsets is None else frozen(offsets)
         if offsets is not None and offsets[0] == 0:
             sizes = np.diff(offsets)
             if sizes.size == 0 or (sizes.min() == 3 and sizes.max() == 3):
                 indices, offsets = indices.reshape(-1, 3), None  # all triangles: the fast path
         _core.check_mesh(vertices, offsets, indices)
-        object.__setattr__(self, "_vertices", _frozen(vertices))
-        object.__setattr__(self, "_offsets", None if offsets is None else _frozen(offsets))
-        object.__setattr__(self, "_indices", _frozen(indices))
+        object.__setattr__(self, "_vertices", vertices)
+        object.__setattr__(self, "_offsets", offsets)
+        object.__setattr__(self, "_indices", indices)
 
     def __setattr__(self, name: str, value: Any) -> None:
         raise AttributeError("Mesh is immutable")

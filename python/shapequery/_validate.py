@@ -2,6 +2,8 @@
 
 Shapes and dtypes are checked here; contents (finiteness, index range, face
 sizes) are checked by the core, which names the first offending element.
+Arrays a record keeps (a Mesh's) are frozen: read-only, over memory no one else
+can write, so that the core reads them without a copy (see ``_core.freeze``).
 """
 
 from __future__ import annotations
@@ -11,11 +13,15 @@ from typing import Any
 
 import numpy as np
 
+from . import _core
 from ._errors import InvalidInputError
 
 #: Number of arrays copied during conversion; tests read it to prove that
-#: canonical input (C-contiguous float64 / int64) is used without a copy.
+#: canonical input (C-contiguous float64 / int64) is converted without a copy.
 copies = 0
+#: Number of canonical arrays copied only to be frozen (a Mesh over the caller's
+#: writeable memory owns a copy of it).
+frozen_copies = 0
 
 
 def _count_copy(original: Any, converted: np.ndarray) -> np.ndarray:
@@ -25,8 +31,30 @@ def _count_copy(original: Any, converted: np.ndarray) -> np.ndarray:
     return converted
 
 
-def float_array(value: Any, name: str, *, columns: int | None = 3) -> np.ndarray:
-    """(n, columns) C-contiguous float64, copied only when needed."""
+def _convert(original: Any, array: np.ndarray, dtype: type, frozen: bool) -> np.ndarray:
+    # one pass: a conversion to a frozen array copies once, not twice
+    if not frozen:
+        return _count_copy(original, np.ascontiguousarray(array, dtype=dtype))
+    global frozen_copies
+    canonical = array.dtype == dtype and array.flags.c_contiguous
+    result: np.ndarray = _core.freeze(array, np.dtype(dtype))
+    if not canonical or not isinstance(original, np.ndarray):
+        _count_copy(original, result)
+    elif result is not array:
+        frozen_copies += 1
+    return result
+
+
+def frozen(array: np.ndarray) -> np.ndarray:
+    """``array`` itself when no one can write it, else a frozen copy of it."""
+    return _convert(array, array, array.dtype.type, True)
+
+
+def float_array(
+    value: Any, name: str, *, columns: int | None = 3, frozen: bool = False
+) -> np.ndarray:
+    """(n, columns) C-contiguous float64, copied only when needed (with ``frozen``,
+    also when someone else could write it)."""
     try:
         array = np.asarray(value)
     except Exception as exc:  # ragged nested sequences and the like
@@ -39,7 +67,7 @@ def float_array(value: Any, name: str, *, columns: int | None = 3) -> np.ndarray
         raise InvalidInputError(
             f"{name} must have shape (n, {columns}), got {tuple(array.shape)}"
         )
-    return _count_copy(value, np.ascontiguousarray(array, dtype=np.float64))
+    return _convert(value, array, np.float64, frozen)
 
 
 def points_array(value: Any, name: str, *, dims: tuple[int, ...] = (3,)) -> np.ndarray:
@@ -51,8 +79,11 @@ def points_array(value: Any, name: str, *, dims: tuple[int, ...] = (3,)) -> np.n
     return array
 
 
-def index_array(value: Any, name: str, *, ndim: int | None = None) -> np.ndarray:
-    """C-contiguous int64 from any integer dtype; bool, float and object are refused."""
+def index_array(
+    value: Any, name: str, *, ndim: int | None = None, frozen: bool = False
+) -> np.ndarray:
+    """C-contiguous int64 from any integer dtype; bool, float and object are refused.
+    With ``frozen``, the result is frozen (a copy unless no one else can write it)."""
     try:
         array = np.asarray(value)
     except Exception as exc:
@@ -66,13 +97,16 @@ def index_array(value: Any, name: str, *, ndim: int | None = None) -> np.ndarray
     if array.dtype == np.uint64 and array.size and array.max() > np.iinfo(np.int64).max:
         bad = int(np.argmax(array.reshape(-1) > np.iinfo(np.int64).max))
         raise InvalidInputError(f"{name} has an index too large for int64 at flat position {bad}")
-    return _count_copy(value, np.ascontiguousarray(array, dtype=np.int64))
+    return _convert(value, array, np.int64, frozen)
 
 
-def faces_to_arrays(faces: Any, name: str = "faces") -> tuple[np.ndarray | None, np.ndarray]:
+def faces_to_arrays(
+    faces: Any, name: str = "faces", *, frozen: bool = False
+) -> tuple[np.ndarray | None, np.ndarray]:
     """Faces as (offsets, indices): offsets is None and indices (m, 3) for triangles.
 
-    Accepts an (m, k) integer array (k >= 3) or a sequence of index sequences.
+    Accepts an (m, k) integer array (k >= 3) or a sequence of index sequences;
+    ``frozen`` as in :func:`index_array`.
     """
     if isinstance(faces, np.ndarray) and faces.dtype != object:
         array = faces
@@ -106,7 +140,7 @@ def faces_to_arrays(faces: Any, name: str = "faces") -> tuple[np.ndarray | None,
         raise InvalidInputError(
             f"{name}[0] has {array.shape[1]} vertices; a face needs at least 3"
         )
-    indices = index_array(array, name)
+    indices = index_array(array, name, frozen=frozen)
     if indices.shape[1] == 3 or indices.shape[0] == 0:
         return None, indices.reshape(-1, 3) if indices.size == 0 else indices
     m, k = indices.shape

@@ -529,3 +529,29 @@ def run_cli(*args: str) -> subprocess.CompletedProcess:
         env=env,
         timeout=120,
     )
+
+
+def same_result(a, b) -> bool:
+    """Whether two results of a query are identical: arrays element by element (NaN equal
+    to NaN), dataclasses and shapequery records field by field, sequences item by item."""
+    import dataclasses
+
+    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+        a, b = np.asarray(a), np.asarray(b)
+        nan = a.dtype.kind in "fc" and b.dtype.kind in "fc"
+        return a.shape == b.shape and bool(np.array_equal(a, b, equal_nan=nan))
+    if dataclasses.is_dataclass(a) and not isinstance(a, type):
+        return type(a) is type(b) and all(
+            same_result(getattr(a, f.name), getattr(b, f.name)) for f in dataclasses.fields(a))
+    if isinstance(a, (list, tuple)):
+        return len(a) == len(b) and all(same_result(x, y) for x, y in zip(a, b))
+    if isinstance(a, float) and isinstance(b, float):
+        return a == b or (a != a and b != b)
+    if isinstance(a, sq.Mesh):
+        return isinstance(b, sq.Mesh) and all(
+            same_result(getattr(a, n), getattr(b, n)) for n in ("vertices", "offsets", "indices"))
+    if type(a).__module__.startswith("shapequery"):  # a _core record
+        names = [n for n in dir(a) if not n.startswith("_") and not callable(getattr(a, n))]
+        return type(a) is type(b) and all(same_result(getattr(a, n), getattr(b, n))
+                                          for n in names)
+    return bool(a == b)

@@ -1,5 +1,5 @@
 """The _core boundary: results cross as bound record classes whose array fields are
-numpy views of the record's own storage (no copy), never as dicts or tuples."""
+read-only numpy views of the record's own storage (no copy), never as dicts or tuples."""
 
 from __future__ import annotations
 
@@ -29,9 +29,12 @@ def test_array_fields_are_views_of_the_record(fresh_rng):
     hull = _core.convex_hull(_cube_points(fresh_rng), _core.HullMethod.quickhull, False)
     first, second = hull.vertices, hull.vertices
     assert first is not second and np.shares_memory(first, second)  # one storage, no copy
-    assert first.base is hull
+    assert type(first.base).__name__ == "PyCapsule"  # it holds the record
     assert first.shape == (8, 3) and first.dtype == np.float64 and first.flags.c_contiguous
-    assert first.flags.writeable  # the policy for outputs (STYLE.md section 7)
+    # read-only, for good: a query that takes the record back reads it without a copy
+    assert not first.flags.writeable
+    with pytest.raises(ValueError, match="WRITEABLE"):
+        first.flags.writeable = True
     with pytest.raises(AttributeError):
         hull.vertices = np.zeros((8, 3))
 

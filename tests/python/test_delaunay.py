@@ -284,7 +284,7 @@ def test_output_is_zero_copy_and_nbytes(fresh_rng):
     t = sq.delaunay(p)
     assert t.points is p or np.shares_memory(t.points, p)
     for a in (t.simplices, t.neighbors, t.hull_facets, t.vertex_map):
-        assert a.base is not None and a.flags.writeable and a.flags.c_contiguous
+        assert a.base is not None and not a.flags.writeable and a.flags.c_contiguous
     assert t.nbytes == 8 * (2 * t.simplices.size + t.hull_facets.size + len(p))
 
 

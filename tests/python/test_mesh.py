@@ -138,16 +138,23 @@ def test_polygon_mesh_arrays_are_read_only():
             array[0] = 0
 
 
-def test_canonical_input_is_not_copied():
+def test_canonical_input_is_not_converted_but_owned():
     v, f = tetrahedron()
-    before = _validate.copies
+    before, frozen = _validate.copies, _validate.frozen_copies
     m = sq.Mesh(v, f)
     assert _validate.copies == before
-    assert np.shares_memory(m.vertices, v) and np.shares_memory(m.triangles, f)
-    # a query on a canonical (vertices, faces) pair copies nothing either
+    # the mesh owns one copy of each (the caller can still write theirs)
+    assert _validate.frozen_copies == frozen + 2
+    assert not np.shares_memory(m.vertices, v) and not np.shares_memory(m.triangles, f)
+    # a query on a canonical (vertices, faces) pair converts nothing either
     sq.vertex_normals((v, f))
     sq.topology((v, f))
     assert _validate.copies == before
+    # a mesh over a mesh's (frozen) arrays shares them
+    again = sq.Mesh(m.vertices, m.triangles)
+    assert _validate.frozen_copies == frozen + 6
+    assert np.shares_memory(again.vertices, m.vertices)
+    assert np.shares_memory(again.triangles, m.triangles)
 
 
 def test_canonical_csr_and_trimesh_input_is_not_copied():
@@ -156,27 +163,60 @@ def test_canonical_csr_and_trimesh_input_is_not_copied():
     _, offsets, indices = as_csr(v, q)
     before = _validate.copies
     m = sq.Mesh.from_csr(v, offsets, indices)
-    assert np.shares_memory(m.offsets, offsets) and np.shares_memory(m.indices, indices)
-    m = sq.Mesh(v, q)  # (m, 4) int64: reshaped, not copied
-    assert np.shares_memory(m.indices, q)
+    assert not np.shares_memory(m.offsets, offsets) and not np.shares_memory(m.indices, indices)
+    np.testing.assert_array_equal(m.offsets, offsets)
+    np.testing.assert_array_equal(m.indices, indices)
+    frozen = _validate.frozen_copies
+    m = sq.Mesh(v, q)  # (m, 4) int64: reshaped, not converted; owned
+    assert not np.shares_memory(m.indices, q)
+    np.testing.assert_array_equal(m.indices, q.reshape(-1))
+    assert _validate.frozen_copies == frozen + 3  # vertices, indices, offsets
     assert _validate.copies == before
     tv, tf = tetrahedron()
     tm = trimesh.Trimesh(tv, tf, process=False)
     before = _validate.copies
     m = sq.as_mesh(tm)
     assert _validate.copies == before
-    assert np.shares_memory(m.vertices, tm.vertices)
+    assert not np.shares_memory(m.vertices, tm.vertices)
+    np.testing.assert_array_equal(m.vertices, tm.vertices)
 
 
-def test_read_only_canonical_input_is_used_as_is():
+def test_read_only_canonical_input_is_owned_too():
+    # a read-only flag alone does not protect memory: its owner can set it back
     v, f = tetrahedron()
     v.flags.writeable = False
     f.flags.writeable = False
     before = _validate.copies
     m = sq.Mesh(v, f)
     assert _validate.copies == before
-    assert np.shares_memory(m.vertices, v)
+    assert not np.shares_memory(m.vertices, v)
+    v.flags.writeable = True
+    v[:] = np.nan
     np.testing.assert_allclose(sq.angle_deficits(m), np.pi)
+
+
+def test_mesh_arrays_cannot_be_made_writeable():
+    v, f = tetrahedron()
+    m = sq.Mesh(v, f)
+    for array in (m.vertices, m.triangles, m.indices):
+        with pytest.raises(ValueError, match="WRITEABLE"):
+            array.flags.writeable = True
+        base = array.base
+        while isinstance(base, np.ndarray):  # the owner of the memory is no ndarray
+            with pytest.raises(ValueError, match="WRITEABLE"):
+                base.flags.writeable = True
+            base = base.base
+        assert not isinstance(base, np.ndarray)
+
+
+def test_writing_the_callers_arrays_leaves_the_mesh_unchanged():
+    v, f = tetrahedron()
+    m = sq.Mesh(v, f)
+    expected = sq.angle_deficits(m)
+    v[:] = np.nan
+    f[:] = -1
+    np.testing.assert_array_equal(sq.angle_deficits(m), expected)
+    np.testing.assert_array_equal(m.triangles, tetrahedron()[1])
 
 
 def _flavours(v: np.ndarray, f: np.ndarray):
@@ -249,7 +289,9 @@ def test_outputs_are_canonical_fresh_arrays(query, kind):
     out = QUERIES[query](m)
     expected_dtype = np.int64 if query.startswith("topology") else np.float64
     assert out.dtype == expected_dtype
-    assert out.flags.c_contiguous and out.flags.writeable
+    assert out.flags.c_contiguous
+    # a bare array is the caller's to change; a record's field is a read-only view of it
+    assert out.flags.writeable == (not query.startswith("topology"))
     assert not np.shares_memory(out, m.vertices) and not np.shares_memory(out, m.indices)
     rows = m.n_faces if query.startswith(("face", "topology")) else m.n_vertices
     assert out.shape[0] == rows

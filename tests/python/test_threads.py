@@ -1,5 +1,7 @@
-"""Concurrency: every query run from 4 Python threads at once gives exactly the serial
-result (the core releases the GIL and keeps no shared state), and the core's own
+"""Concurrency: every mesh query run from 4 Python threads at once, and every query of
+every family (meshes, hulls and bounds, diagrams, the medial axis, unions of balls) from
+8 threads at once, gives exactly the serial result (the core releases the GIL and keeps
+no shared state), and the core's own
 fork-join parallelism (meshes above 2 * 65536 faces; SHAPEQUERY_NUM_THREADS caps the
 worker count) gives the single-worker answer and the numpy references' answer."""
 
@@ -11,7 +13,12 @@ import numpy as np
 import pytest
 import shapequery as sq
 from conftest import POLYGON_QUERIES, QUERIES, load_data_mesh, subdivide
-from oracles import reference_deficits, reference_topology, reference_vertex_normals
+from oracles import (
+    reference_deficits,
+    reference_topology,
+    reference_vertex_normals,
+    same_result,
+)
 
 # the whole Topology record, not only its labels
 ALL_QUERIES = {**QUERIES, "topology": sq.topology}
@@ -70,6 +77,116 @@ def test_threads_on_separate_meshes():
         results = list(pool.map(lambda i: (i, sq.vertex_normals(meshes[i])), [0, 1, 2] * 4))
     for i, result in results:
         np.testing.assert_array_equal(result, serial[i])
+
+
+# --------------------------------------------------------------------------------------
+# every family from 8 threads
+
+
+def _family_inputs():
+    rng = np.random.default_rng(7)
+    sphere = rng.normal(size=(1500, 3))
+    sphere /= np.linalg.norm(sphere, axis=1, keepdims=True)
+    cloud = rng.normal(size=(3000, 3))
+    plane = rng.normal(size=(3000, 2))
+    weights = rng.random(len(cloud)) * 0.01
+    centers, radii = rng.random((400, 3)) * 5, 0.3 + 0.4 * rng.random(400)
+    mesh = sq.primitives.icosphere(subdivisions=4)
+    queries = rng.normal(size=(2000, 3)) * 0.8
+    hull = sq.convex_hull(cloud)
+    tri = sq.delaunay(cloud, threads=1)
+    poles = sq.poles(sphere, threads=1)
+    return locals()
+
+
+def _rounded_box(box):
+    return np.round(np.r_[box.volume, np.sort(box.extents)], 10)
+
+
+#: family -> name -> query of the inputs above
+FAMILIES = {
+    "mesh": {
+        "mass_properties": lambda i: sq.mass_properties(i["mesh"]),
+        "centroid": lambda i: sq.centroid(i["mesh"], method="monte_carlo", samples=20_000),
+        "contains": lambda i: sq.contains(i["mesh"], i["queries"]),
+        "winding_number": lambda i: sq.winding_number(i["mesh"], i["queries"][:300]),
+        "sample_surface": lambda i: sq.sample_surface(i["mesh"], 5000, seed=3),
+        "vertex_normals_pair": lambda i: sq.vertex_normals((i["mesh"].vertices,
+                                                            i["mesh"].triangles)),
+    },
+    "hulls_bounds": {
+        "convex_hull": lambda i: sq.convex_hull(i["cloud"]),
+        "convex_hull_merged": lambda i: sq.convex_hull(i["cloud"], merge_coplanar=True),
+        "in_convex_hull": lambda i: sq.in_convex_hull(i["hull"], i["queries"]),
+        "aabb": lambda i: sq.aabb(i["cloud"]),
+        "bounding_sphere": lambda i: sq.bounding_sphere(i["cloud"]),
+        "bounding_cylinder": lambda i: sq.bounding_cylinder(i["cloud"]),
+        "minimal_enclosing_ball": lambda i: sq.minimal_enclosing_ball(i["cloud"]),
+        "minimal_enclosing_ball_of_balls": lambda i: sq.minimal_enclosing_ball(i["centers"],
+                                                                               i["radii"]),
+        "minimal_enclosing_circle": lambda i: sq.minimal_enclosing_circle(i["plane"]),
+        # repeated exact boxes of one input may differ in the last bits and in the order of
+        # their axes, on one thread as well (found here; not a threading defect): compare
+        # the volume and the sorted extents
+        "oriented_bounding_box_exact": lambda i: _rounded_box(
+            sq.oriented_bounding_box(i["sphere"][:200])),
+        "oriented_bounding_box_pca": lambda i: sq.oriented_bounding_box(i["cloud"],
+                                                                        method="pca"),
+    },
+    "diagrams": {
+        "delaunay": lambda i: sq.delaunay(i["cloud"], threads=1),
+        "delaunay_2d": lambda i: sq.delaunay(i["plane"], threads=1),
+        "find_simplex": lambda i: i["tri"].find_simplex(i["queries"]),
+        "regular_triangulation": lambda i: sq.regular_triangulation(i["cloud"], i["weights"],
+                                                                    threads=1),
+        "voronoi": lambda i: sq.voronoi(i["cloud"][:800], bounds=([-5] * 3, [5] * 3),
+                                        threads=1),
+        "power_diagram": lambda i: sq.power_diagram(i["plane"], i["weights"], threads=1),
+    },
+    "medial_axis": {
+        "poles": lambda i: sq.poles(i["sphere"], threads=1),
+        "label_poles": lambda i: sq.label_poles(i["sphere"], i["poles"], threads=1),
+        "power_crust": lambda i: sq.power_crust(i["sphere"], poles=i["poles"], threads=1),
+        "polar_balls": lambda i: sq.polar_balls(i["sphere"], poles=i["poles"], threads=1),
+        "voronoi_balls": lambda i: sq.voronoi_balls(i["sphere"], i["mesh"]),
+        "medial_axis": lambda i: sq.medial_axis(i["sphere"][:600], threads=1).inner_balls,
+    },
+    "unions": {
+        "union_volume": lambda i: sq.union_volume(i["centers"], i["radii"]),
+        "union_volume_monte_carlo": lambda i: sq.union_volume(
+            i["centers"], i["radii"], method="monte_carlo", samples=20_000, threads=1),
+        "union_distance": lambda i: sq.union_distance(i["centers"], i["radii"], i["queries"]),
+        "union_boundary_distance": lambda i: sq.union_boundary_distance(
+            i["centers"], i["radii"], i["queries"][:100] * 3),
+        "dual_shape": lambda i: sq.dual_shape(i["centers"], i["radii"]),
+    },
+}
+
+
+@pytest.fixture(scope="module")
+def family_inputs():
+    return _family_inputs()
+
+
+@pytest.mark.parametrize(
+    ("family", "name"), [(f, n) for f, table in FAMILIES.items() for n in sorted(table)])
+def test_every_family_from_eight_threads(family_inputs, family, name):
+    fn = FAMILIES[family][name]
+    serial = fn(family_inputs)
+    with ThreadPoolExecutor(max_workers=8) as pool:
+        results = list(pool.map(lambda _: fn(family_inputs), range(16)))
+    for result in results:
+        assert same_result(result, serial)
+
+
+def test_every_family_interleaved_from_eight_threads(family_inputs):
+    # all families at once, so calls of different queries overlap
+    table = {n: fn for t in FAMILIES.values() for n, fn in t.items()}
+    serial = {n: fn(family_inputs) for n, fn in table.items()}
+    with ThreadPoolExecutor(max_workers=8) as pool:
+        results = list(pool.map(lambda n: (n, table[n](family_inputs)), sorted(table) * 2))
+    for name, result in results:
+        assert same_result(result, serial[name]), name
 
 
 # --------------------------------------------------------------------------------------
