@@ -16,7 +16,9 @@ Run one case by hand: ``python tests/python/test_mutation.py topology``.
 from __future__ import annotations
 
 import dataclasses
+import mmap
 import os
+import signal
 import subprocess
 import sys
 import threading
@@ -42,19 +44,33 @@ class Case:
 BLOCK = 256
 
 
+def _shared(array: Any) -> np.ndarray:
+    """A C-contiguous copy over memory shared with a forked writer process."""
+    array = np.asarray(array)
+    memory = mmap.mmap(-1, max(array.nbytes, 1))
+    out = np.frombuffer(memory, dtype=array.dtype, count=array.size).reshape(array.shape)
+    out[...] = array
+    return out
+
+
 def _sphere_mesh():
     m = sq.primitives.icosphere(subdivisions=6)  # 81920 triangles
-    return np.array(m.vertices), np.array(m.triangles)
+    return _shared(m.vertices), _shared(m.triangles)
 
 
 def _torus_csr():
     m = sq.primitives.torus(major_segments=300, minor_segments=120)  # 36000 quads
-    return np.array(m.vertices), np.array(m.offsets), np.array(m.indices)
+    return _shared(m.vertices), _shared(m.offsets), _shared(m.indices)
 
 
 def _block(array: np.ndarray) -> slice:
     middle = array.reshape(-1).shape[0] // 2
     return slice(middle, middle + BLOCK)
+
+
+def _valid(value: Any) -> bool:
+    # the far coordinates and radii of some cases; NaN, -1 and 10**9 (as an index) are not
+    return isinstance(value, float) and bool(np.isfinite(value))
 
 
 def _mesh_case(query: Callable[[Any], Any], *, target: str = "faces") -> Callable[[], Case]:
@@ -90,12 +106,12 @@ def _csr_case(query: Callable[[Any], Any], target: str) -> Callable[[], Case]:
 
 
 def _points(n: int, seed: int = 0) -> np.ndarray:
-    return np.random.default_rng(seed).normal(size=(n, 3))
+    return _shared(np.random.default_rng(seed).normal(size=(n, 3)))
 
 
 def _sphere_points(n: int, seed: int = 0) -> np.ndarray:
     p = _points(n, seed)
-    return p / np.linalg.norm(p, axis=1, keepdims=True)
+    return _shared(p / np.linalg.norm(p, axis=1, keepdims=True))
 
 
 def _points_case(query: Callable[[np.ndarray], Any], n: int, *, dim: int = 3,
@@ -104,7 +120,7 @@ def _points_case(query: Callable[[np.ndarray], Any], n: int, *, dim: int = 3,
 
     def build() -> Case:
         p = _sphere_points(n) if sphere else _points(n)
-        p = np.ascontiguousarray(p[:, :dim])
+        p = _shared(p[:, :dim])
         return Case(p, bad, lambda: query(p))
 
     return build
@@ -124,7 +140,7 @@ def _query_points_case(query: Callable[[Any, np.ndarray], Any], n: int,
 
 def _balls(n: int) -> tuple[np.ndarray, np.ndarray]:
     rng = np.random.default_rng(3)
-    return rng.random((n, 3)) * 10, 0.3 + 0.5 * rng.random(n)
+    return _shared(rng.random((n, 3)) * 10), _shared(0.3 + 0.5 * rng.random(n))
 
 
 def _balls_case(query: Callable[[np.ndarray, np.ndarray], Any], n: int,
@@ -142,7 +158,7 @@ def _find_simplex_case(target: str) -> Callable[[], Case]:
         t = sq.delaunay(_points(3000), threads=1)
         q = _points(3000, seed=1) * 1.2
         if target == "neighbors":  # a record made by hand, over the caller's array
-            neighbors = np.array(t.neighbors)
+            neighbors = _shared(t.neighbors)
             mine = dataclasses.replace(t, neighbors=neighbors)
             return Case(neighbors, 10**9, lambda: mine.find_simplex(q))
         return Case(q, 0.9, lambda: t.find_simplex(q))
@@ -153,7 +169,7 @@ def _find_simplex_case(target: str) -> Callable[[], Case]:
 def _power_crust_case() -> Case:
     p = _sphere_points(800)
     poles = sq.poles(p, threads=1)
-    sample_poles = np.array(poles.sample_poles)
+    sample_poles = _shared(poles.sample_poles)
     mine = dataclasses.replace(poles, sample_poles=sample_poles)
     return Case(sample_poles, 10**9,
                 lambda: sq.power_crust(p, poles=mine, threads=1).mesh)
@@ -164,7 +180,7 @@ def _in_convex_hull_case(target: str) -> Callable[[], Case]:
         hull = sq.convex_hull(_sphere_points(1000))
         q = _points(5000, seed=2) * 0.6
         if target == "triangles":
-            triangles = np.array(hull.triangles)
+            triangles = _shared(hull.triangles)
             mine = dataclasses.replace(hull, triangles=triangles)
             return Case(triangles, 10**9, lambda: sq.in_convex_hull(mine, q))
         return Case(q, 0.1, lambda: sq.in_convex_hull(hull, q))
@@ -175,7 +191,7 @@ def _in_convex_hull_case(target: str) -> Callable[[], Case]:
 def _weights_case(query: Callable[[np.ndarray, np.ndarray], Any]) -> Callable[[], Case]:
     def build() -> Case:
         p = _points(1500)
-        w = np.random.default_rng(4).random(len(p)) * 0.01
+        w = _shared(np.random.default_rng(4).random(len(p)) * 0.01)
         return Case(w, np.nan, lambda: query(p, w))
 
     return build
@@ -284,6 +300,19 @@ def run(name: str, seconds: float = 1.5, min_calls: int = 3) -> None:
 
     sys.setswitchinterval(1e-4)
     writer = threading.Thread(target=flip)
+    process = 0
+    if not _valid(bad):
+        # an invalid value is also written by another process, all the time: its writes
+        # overlap the first microseconds of a call too, before a thread could wake up.
+        # A copy torn between the states holds the invalid value or none of it.
+        process = os.fork()
+        if process == 0:
+            try:
+                while True:
+                    put(bad)
+                    put(good)
+            finally:
+                os._exit(0)
     writer.start()
     calls = errors = 0
     deadline = time.monotonic() + seconds
@@ -305,6 +334,9 @@ def run(name: str, seconds: float = 1.5, min_calls: int = 3) -> None:
     finally:
         stop.set()
         writer.join()
+        if process:
+            os.kill(process, signal.SIGKILL)
+            os.waitpid(process, 0)
     print(f"{name}: {calls} calls ({errors} refused) during {flips} writes")
     assert flips > calls, "the other thread never ran during the calls"
 
@@ -320,8 +352,11 @@ def test_input_changed_by_another_thread(name):
     env = dict(os.environ)
     package = Path(sq.__file__).resolve().parents[1]
     env["PYTHONPATH"] = os.pathsep.join([str(package), env.get("PYTHONPATH", "")])
-    done = subprocess.run([sys.executable, __file__, name], capture_output=True, text=True,
-                          env=env, timeout=300)
+    try:
+        done = subprocess.run([sys.executable, __file__, name], capture_output=True,
+                              text=True, env=env, timeout=120)
+    except subprocess.TimeoutExpired:
+        pytest.fail(f"{name}: no answer in 120 s (a call hung on the changing input)")
     assert done.returncode == 0, (
         f"exit status {done.returncode}\n{done.stdout}\n{done.stderr[-3000:]}")
     assert "calls" in done.stdout
