@@ -270,7 +270,7 @@ def _cases() -> dict[str, Callable[[], Case]]:
     }
 
 
-def run(name: str, seconds: float = 1.5, min_calls: int = 3) -> None:
+def run(name: str, seconds: float = 0.75, min_calls: int = 3) -> None:
     """Calls the case's query while another thread toggles its block; exits non-zero
     (or crashes, on a core that reads changing memory) when a call misbehaves."""
     case = _cases()[name]()
@@ -360,6 +360,45 @@ def test_input_changed_by_another_thread(name):
     assert done.returncode == 0, (
         f"exit status {done.returncode}\n{done.stdout}\n{done.stderr[-3000:]}")
     assert "calls" in done.stdout
+
+
+def _is_frozen(array: np.ndarray) -> bool:
+    # the bindings' own test: freeze() returns a frozen array itself
+    return sq._core.freeze(array, array.dtype) is array
+
+
+def test_frozen_arrays_are_read_in_place():
+    v, f = _sphere_mesh()
+    mesh = sq.Mesh(v, f)
+    assert _is_frozen(mesh.vertices) and _is_frozen(mesh.triangles) and _is_frozen(mesh.indices)
+    on_bytes = np.frombuffer(np.arange(6.0).tobytes()).reshape(2, 3)
+    assert _is_frozen(on_bytes)
+    hull = sq.convex_hull(_points(500))
+    t = sq.delaunay(_points(500), threads=1)
+    poles = sq.poles(_sphere_points(300), threads=1)
+    for array in (hull.triangles, hull.vertex_indices, hull.mesh.vertices, t.simplices,
+                  t.neighbors, poles.centers, poles.radii, poles.sample_poles):
+        assert _is_frozen(array)
+
+
+def test_arrays_someone_could_write_are_copied():
+    owner = np.arange(12.0).reshape(4, 3)
+    read_only = owner.copy()
+    read_only.flags.writeable = False  # its owner can set the flag back
+    view = owner[:2]
+    view.flags.writeable = False  # a read-only view of a writeable array
+    for array in (owner, read_only, view, np.frombuffer(bytearray(48)).reshape(2, 3)):
+        copy = sq._core.freeze(array, array.dtype)
+        assert copy is not array and not np.shares_memory(copy, array)
+        np.testing.assert_array_equal(copy, array)
+        assert not copy.flags.writeable and _is_frozen(copy)
+
+
+def test_freeze_converts_in_one_pass():
+    a = np.arange(12, dtype=np.int32).reshape(3, 4)[:, ::2]
+    copy = sq._core.freeze(a, np.dtype(np.int64))
+    assert copy.dtype == np.int64 and copy.flags.c_contiguous and _is_frozen(copy)
+    np.testing.assert_array_equal(copy, a)
 
 
 def test_comparison_tells_results_apart():

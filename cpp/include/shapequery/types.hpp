@@ -1,5 +1,11 @@
 // Shared vocabulary of the shapequery C++ API: index type, owning matrices and
 // non-owning views (of values and of meshes). Standard library only.
+//
+// A function reads the memory of its views several times (it checks, then computes), so
+// that memory must not change while the function runs: another thread that writes it
+// meanwhile is a data race, and may make the function read out of bounds. The Python
+// bindings guarantee it by handing the core only memory no one can write (frozen arrays,
+// or copies taken at the call).
 #pragma once
 
 #include <array>
