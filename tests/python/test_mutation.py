@@ -1,14 +1,15 @@
 """Arrays changed by another thread while a query runs.
 
-Every entry point that takes arrays runs while a second thread toggles a block of one
-of its input arrays between the valid values and invalid ones (a face index of -1, a
-NaN coordinate or radius, an out-of-range pole or neighbour index). The core must never
+Every entry point that takes arrays runs while another thread (and, for an invalid
+value, a forked process too) toggles a block of one of its input arrays between its
+values and another: an invalid one (a face index of -1, a NaN coordinate or radius, an
+out-of-range pole or neighbour index) or a valid far one. The core must never
 read memory that changes under it: each call either returns exactly the result of the
 untouched input (a Mesh or a result record owns its arrays), or, for a bare array (read
 from a copy taken at the call), the result of the input with the whole block changed, or
 InvalidInputError when that input is invalid. Any other result (a mixture: a check that
-saw one state and a later pass another) or a crash fails. Each case runs in its own interpreter, so a crash fails its test instead of killing
-the pytest worker.
+saw one state and a later pass another) or a crash fails. Each case runs in its own
+interpreter, so a crash fails its test instead of killing the pytest worker.
 
 Run one case by hand: ``python tests/python/test_mutation.py topology``.
 """
