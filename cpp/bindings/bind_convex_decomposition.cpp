@@ -8,7 +8,8 @@ void bind_convex_decomposition(py::module_& m) {
       "convex_decomposition",
       [](const CArray<double>& vertices, const std::optional<CArray<std::int64_t>>& offsets,
          const CArray<std::int64_t>& indices) {
-        const MeshView mesh = as_mesh_view(vertices, offsets, indices);
+        Snapshot snapshot;
+        const MeshView mesh = as_mesh_view(snapshot, vertices, offsets, indices);
         return without_gil([&] { return convex_decomposition(mesh); });
       },
       SHAPEQUERY_MESH_ARGS);
