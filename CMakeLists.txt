@@ -47,6 +47,7 @@ endif()
 
 set(SHAPEQUERY_SOURCES
   cpp/src/error.cpp
+  cpp/src/cancel.cpp
   cpp/src/mesh.cpp
   cpp/src/points.cpp
   cpp/src/detail/atan2_batch.cpp

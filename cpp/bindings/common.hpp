@@ -9,13 +9,22 @@
 #include <pybind11/stl.h>
 
 #include <array>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
 #include <cstdint>
+#include <exception>
 #include <initializer_list>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <system_error>
+#include <thread>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
+#include "shapequery/cancel.hpp"
 #include "shapequery/error.hpp"
 #include "shapequery/points.hpp"
 #include "shapequery/types.hpp"
@@ -178,11 +187,74 @@ inline BallsView as_balls_view(const CArray<double>& centers, const CArray<doubl
   return BallsView{c, vector_of(radii, c.n, "radii", "center")};
 }
 
+/// Python's main thread, the one that runs signal handlers (set when the module is imported).
+inline unsigned long main_thread_ident = 0;
+
+inline bool on_main_thread() { return PyThread_get_thread_ident() == main_thread_ident; }
+
 /// Runs fn() with the GIL released; the core touches no Python objects.
+/// On Python's main thread fn runs on a thread of its own while this one
+/// wakes every 50 ms to run Python's signal handlers: when one raises (Ctrl-C:
+/// KeyboardInterrupt), fn is cancelled through a CancelScope, waited for (it
+/// unwinds in milliseconds, freeing its memory and joining its workers), and
+/// the handler's exception propagates. Elsewhere, or when no thread can be
+/// started, fn runs on the calling thread.
 template <class Fn>
 auto without_gil(Fn&& fn) {
-  py::gil_scoped_release release;
-  return fn();
+  using Result = std::invoke_result_t<Fn&>;
+  if constexpr (std::is_void_v<Result>) {
+    without_gil([&] {
+      fn();
+      return 0;
+    });
+  } else {
+    if (!on_main_thread()) {
+      py::gil_scoped_release release;
+      return fn();
+    }
+    std::atomic<bool> cancel{false};
+    std::mutex mutex;
+    std::condition_variable finished;
+    bool done = false;
+    std::optional<Result> result;
+    std::exception_ptr error;
+    std::thread worker;
+    try {
+      worker = std::thread([&] {
+        const CancelScope scope(cancel);
+        try {
+          result.emplace(fn());
+        } catch (...) {
+          error = std::current_exception();
+        }
+        const std::lock_guard<std::mutex> lock(mutex);
+        done = true;
+        finished.notify_one();
+      });
+    } catch (const std::system_error&) {
+      py::gil_scoped_release release;
+      return fn();
+    }
+    const auto wait = [&](auto slice) {
+      py::gil_scoped_release release;
+      std::unique_lock<std::mutex> lock(mutex);
+      return finished.wait_for(lock, slice, [&] { return done; });
+    };
+    bool interrupted = false;
+    while (!wait(std::chrono::milliseconds(50))) {
+      if (PyErr_CheckSignals() != 0) {  // a handler raised: its exception is pending
+        interrupted = true;
+        cancel.store(true, std::memory_order_relaxed);
+        while (!wait(std::chrono::hours(1))) {
+        }
+        break;
+      }
+    }
+    worker.join();
+    if (interrupted) throw py::error_already_set();
+    if (error) std::rethrow_exception(error);
+    return std::move(*result);
+  }
 }
 
 }  // namespace shapequery::bindings

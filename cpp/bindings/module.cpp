@@ -1,6 +1,8 @@
 // The extension module shapequery._core: one bind_<query> call per query.
 #include <pybind11/pybind11.h>
 
+#include "common.hpp"
+
 namespace py = pybind11;
 
 namespace shapequery::bindings {
@@ -39,6 +41,8 @@ PYBIND11_MODULE(_core, m, py::mod_gil_not_used()) {
   m.doc() = "shapequery's private C++ core; use the shapequery package instead.";
   m.attr("__version__") = SHAPEQUERY_VERSION;
   using namespace shapequery::bindings;
+  main_thread_ident =
+      py::module_::import("threading").attr("main_thread")().attr("ident").cast<unsigned long>();
   bind_records(m);  // first: the signatures below name the record classes
   bind_mesh(m);
   bind_face_normals(m);

@@ -50,7 +50,9 @@ SimplicialComplex alpha_complex_at_zero(Tr& tr, index_t n) {
   std::vector<char> facet_in(static_cast<std::size_t>(4 * m), 0);
   const int workers = detail::worker_count(m, index_t{1} << 14);
   detail::parallel_for(m, workers, [&](int, index_t begin, index_t end) {
+    const detail::CancelPoll cancel;
     for (index_t k = begin; k < end; ++k) {
+      cancel.every(k - begin);
       const Cell c = cells[k];
       if (tr.is_infinite(c)) continue;
       cell_in[k] = compare(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(),
@@ -60,7 +62,9 @@ SimplicialComplex alpha_complex_at_zero(Tr& tr, index_t n) {
   // Each finite facet once, from the cell of smaller number; it writes both
   // cells' slots (distinct bytes, so the workers do not race).
   detail::parallel_for(m, workers, [&](int, index_t begin, index_t end) {
+    const detail::CancelPoll cancel;
     for (index_t k = begin; k < end; ++k) {
+      cancel.every(k - begin);
       const Cell c = cells[k];
       for (int i = 0; i < 4; ++i) {
         const Cell nb = c->neighbor(i);
@@ -84,7 +88,9 @@ SimplicialComplex alpha_complex_at_zero(Tr& tr, index_t n) {
   const int edge_workers = detail::worker_count(n_edges, index_t{1} << 14);
   std::vector<std::vector<std::array<index_t, 2>>> kept(static_cast<std::size_t>(edge_workers));
   detail::parallel_for(n_edges, edge_workers, [&](int w, index_t begin, index_t end) {
+    const detail::CancelPoll cancel;
     for (index_t k = begin; k < end; ++k) {
+      cancel.every(k - begin);
       const auto& e = edges[k];
       const auto a = e.first->vertex(e.second), b = e.first->vertex(e.third);
       bool in = false;
@@ -115,6 +121,7 @@ SimplicialComplex alpha_complex_at_zero(Tr& tr, index_t n) {
 
   std::vector<std::array<index_t, 3>> triangles;
   std::vector<std::array<index_t, 4>> tetrahedra;
+  detail::check_cancelled();
   for (index_t k = 0; k < m; ++k) {
     const Cell c = cells[k];
     if (cell_in[k])

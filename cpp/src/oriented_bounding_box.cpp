@@ -144,10 +144,17 @@ Frame rotate(const Frame& f, const Vec3& w, double angle) {
 // Pattern search over rotations about the 26 directions of {-1, 0, 1}^3 in the
 // frame's own axes (diagonal ones too: the volume has kinks where the points
 // touching the box change, and axis-only steps stall on them), halving the step.
+// At most `moves_per_step` moves per step size: the search ended only when no
+// move gained 1e-15 of the volume, and on a needle (a tetrahedron 2.5e10 long
+// and 1 wide) the valley of the volume is so narrow that at the smallest steps
+// every move still gains ~3e-10 of it: 60,000 moves had not reached its end.
 BoxCandidate refine(const std::vector<Vec3>& pts, BoxCandidate c) {
+  constexpr int moves_per_step = 100;
+  const CancelPoll cancel;
   for (double step = 0.05; step > 1e-10; step *= 0.5) {
     bool improved = true;
-    while (improved) {
+    for (int move = 0; improved && move < moves_per_step; ++move) {
+      cancel.poll();
       improved = false;
       for (int x = -1; x <= 1 && !improved; ++x)
         for (int y = -1; y <= 1 && !improved; ++y)

@@ -151,6 +151,7 @@ Poles poles_of(Tr& tr, const PointsView& samples) {
   for (auto& b : best) b.store(0, std::memory_order_relaxed);
   for (auto& p : pole) p.store(m, std::memory_order_relaxed);
   std::vector<index_t> first(static_cast<std::size_t>(n));
+  detail::check_cancelled();
   detail::parallel_for(m, workers, [&](int, index_t begin, index_t end) {
     for (index_t k = begin; k < end; ++k) {
       const auto c = cells[k];
@@ -182,6 +183,7 @@ Poles poles_of(Tr& tr, const PointsView& samples) {
     }
   });
   // Pass 2: the first pole is the (first) cell of that radius.
+  detail::check_cancelled();
   detail::parallel_for(m, workers, [&](int, index_t begin, index_t end) {
     for (index_t k = begin; k < end; ++k) {
       const auto c = cells[k];
@@ -211,6 +213,7 @@ Poles poles_of(Tr& tr, const PointsView& samples) {
     const double* a = axis.data() + 3 * s;
     return (v[0] - q[0]) * a[0] + (v[1] - q[1]) * a[1] + (v[2] - q[2]) * a[2] < 0;
   };
+  detail::check_cancelled();
   detail::parallel_for(m, workers, [&](int, index_t begin, index_t end) {
     for (index_t k = begin; k < end; ++k) {
       const auto c = cells[k];
@@ -223,6 +226,7 @@ Poles poles_of(Tr& tr, const PointsView& samples) {
       }
     }
   });
+  detail::check_cancelled();
   detail::parallel_for(m, workers, [&](int, index_t begin, index_t end) {
     for (index_t k = begin; k < end; ++k) {
       const auto c = cells[k];
@@ -320,7 +324,10 @@ Poles poles(const PointsView& samples, const PolesOptions& options) {
     detail::Delaunay3Parallel::Lock_data_structure locks(detail::bounding_box(samples), 50);
     detail::Delaunay3Parallel tr(&locks);
     tbb::task_arena arena(threads);
-    arena.execute([&] { detail::insert_points<detail::Delaunay3Parallel, 3>(tr, samples, nullptr); });
+    arena.execute([&] {
+      detail::insert_points<detail::Delaunay3Parallel, 3>(tr, samples, nullptr,
+                                                          detail::parallel_insertion_batch);
+    });
     insert_corners(tr, samples, corners);
     return poles_of(tr, samples);
   }

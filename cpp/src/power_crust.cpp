@@ -146,7 +146,9 @@ void propagate(const Graph& same, const Graph& opposite, const std::vector<char>
     key[q] = priority(q);
     heap.push({key[q], q});  // older entries of q go stale
   };
-  while (!heap.empty()) {
+  const detail::CancelPoll cancel;
+  for (std::size_t pops = 0; !heap.empty(); ++pops) {
+    cancel.every<4096>(pops);
     const auto [pri, p] = heap.top();
     heap.pop();
     if (done[p] || pri != key[p]) continue;
@@ -335,8 +337,9 @@ PowerCrust crust_of(Tr& tr, const PointsView& samples, const PolesView& poles,
     std::vector<Cell> stack;
     std::vector<Vertex> seen;
     index_t round = 0;
+    const detail::CancelPoll cancel;
     for (auto va : tr.finite_vertex_handles()) {
-      ++round;
+      cancel.every(++round);
       seen.clear();
       stack.assign(1, va->cell());
       mark[va->cell()->info()] = round;
@@ -457,7 +460,9 @@ PowerCrust crust_of(Tr& tr, const PointsView& samples, const PolesView& poles,
   // outer pole, the cells around each edge in turn, oriented inner -> outer.
   std::vector<index_t> cell_vertex(static_cast<std::size_t>(n_cells), -1);
   std::vector<Cell> ring;
+  const detail::CancelPoll cancel;
   for (index_t r = 0; r < n_edges; ++r) {
+    cancel.every(r);
     const index_t a = edges[2 * r], b = edges[2 * r + 1];
     if (label[a] * label[b] != -1) continue;
     ring.clear();
@@ -506,6 +511,7 @@ PowerCrust crust_of(Tr& tr, const PointsView& samples, const PolesView& poles,
   }
 
   // The power shape: simplices of the regular triangulation with inner vertices.
+  detail::check_cancelled();
   SimplicialComplex& shape = out.power_shape;
   for (index_t j = 0; j < k; ++j)
     if (vertex_map[j] == j && label[j] == 1) shape.vertices.push_back(original[j]);

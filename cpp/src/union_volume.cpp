@@ -155,11 +155,14 @@ UnionVolume exact_volume(const PointsView& centers, const double* radii, int thr
     detail::Clipper clipper;
     detail::Poly poly;
     std::vector<detail::Plane> planes;
-    for (index_t i = begin; i < end; ++i)
+    const detail::CancelPoll cancel;
+    for (index_t i = begin; i < end; ++i) {
+      cancel.every<64>(i - begin);
       if (nb.keep[i])
         out.ball_volumes[i] = cell_volume(centers, radii, i, nb.list.data() + nb.offsets[i],
                                           nb.offsets[i + 1] - nb.offsets[i], clipper, poly,
                                           planes);
+    }
   });
   double sum = 0;
   for (double v : out.ball_volumes) sum += v;
@@ -187,6 +190,7 @@ UnionVolume monte_carlo_volume(const PointsView& centers, const double* radii,
   std::vector<double> sums(static_cast<std::size_t>(2 * n_blocks), 0.0);
   detail::parallel_for(n_blocks, detail::worker_count(options.samples, block),
                        [&](int, index_t first, index_t last) {
+    const detail::CancelPoll cancel;
     for (index_t b = first; b < last; ++b) {
       std::seed_seq seq{static_cast<std::uint32_t>(options.seed),
                         static_cast<std::uint32_t>(options.seed >> 32),
@@ -197,6 +201,7 @@ UnionVolume monte_carlo_volume(const PointsView& centers, const double* radii,
       double s1 = 0, s2 = 0;
       const index_t count = std::min(block, options.samples - b * block);
       for (index_t k = 0; k < count; ++k) {
+        cancel.every<4096>(k);
         const double pick = unit(rng) * total;
         const auto it = std::upper_bound(cumulative.begin(), cumulative.end(), pick);
         const index_t i = std::min<index_t>(it - cumulative.begin(), n - 1);
@@ -283,7 +288,9 @@ BallNeighbours ball_neighbours(const PointsView& centers, const double* radii, i
   // Degenerate centres: the balls that meet ball i (only they can cut it).
   const BallTree tree(centers, radii);
   std::vector<std::vector<index_t>> lists(static_cast<std::size_t>(n));
+  const CancelPoll cancel;
   for (index_t i = 0; i < n; ++i) {
+    cancel.every(i);
     tree.visit_range(centers.row(i), -std::numeric_limits<double>::infinity(), radii[i],
                      [&](index_t j, double) {
                        if (j != i) lists[i].push_back(j);

@@ -12,6 +12,7 @@ add_executable(shapequery_tests
   test_mass_properties.cpp
   test_contains.cpp
   test_parallel.cpp
+  test_cancel.cpp
   test_convex_hull.cpp
   test_in_convex_hull.cpp
   test_aabb.cpp

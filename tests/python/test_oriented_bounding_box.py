@@ -139,6 +139,50 @@ def test_brute_force_on_tiny_hulls(seed):
     assert best <= exact * (1 + 1e-3)
 
 
+# Needles 2.5e10 long and about 1 wide, on which "fast" and "search" never returned: the
+# pattern search's end depended on its progress, which such a narrow valley never stops giving.
+NEEDLES = [
+    [[1223331986.0, -0.0, 1.0], [1020658896.0, -1.0, 0.0], [12687681224.0, 1.0, -1.0],
+     [-12312318776.0, -1.0, 0.0]],
+    [[-17011345883.0, -72.0, -945.0], [-2446778656.0, 95.0, 36.0],
+     [-12605922747.0, 594.0, 891.0], [7988654117.0, -818.0, 732.0]],
+]
+NEEDLE_CHILD = """
+import json, sys
+import numpy as np, shapequery as sq
+points = np.array(json.loads(sys.argv[1]))
+boxes = {m: sq.oriented_bounding_box(points, method=m) for m in ("fast", "search", "exact", "pca")}
+print(json.dumps({m: dict(volume=b.volume, center=b.center.tolist(), axes=b.axes.tolist(),
+                          extents=b.extents.tolist()) for m, b in boxes.items()}))
+"""
+
+
+@pytest.mark.parametrize("needle", range(len(NEEDLES)))
+def test_needles_return(needle):
+    import json
+    import subprocess
+    import sys
+
+    points = np.array(NEEDLES[needle])
+    done = subprocess.run([sys.executable, "-c", NEEDLE_CHILD, json.dumps(NEEDLES[needle])],
+                          capture_output=True, text=True, timeout=60)  # on main: no return
+    assert done.returncode == 0, done.stderr
+    boxes = json.loads(done.stdout)
+    for m, b in boxes.items():
+        axes, extents = np.array(b["axes"]), np.array(b["extents"])
+        local = (points - b["center"]) @ axes  # every point inside, up to rounding
+        assert (np.abs(local) <= extents / 2 + 1e-6 * np.abs(points).max()).all(), m
+    # no heuristic beats the exact box, and none is worse than the PCA box it starts from
+    for m in ("fast", "search"):
+        assert boxes["exact"]["volume"] * (1 - 1e-6) <= boxes[m]["volume"]
+        assert boxes[m]["volume"] <= boxes["pca"]["volume"] * (1 + 1e-12)
+    # the brute force of test_brute_force_on_tiny_hulls: no rotation gives a smaller box
+    from scipy.spatial.transform import Rotation
+
+    rotations = Rotation.random(20000, random_state=needle).as_matrix()
+    assert tight_volumes(points, rotations).min() >= boxes["exact"]["volume"] * (1 - 1e-6)
+
+
 def test_degenerate_input():
     with pytest.raises(sq.DegenerateInputError, match="at least 4 points"):
         sq.oriented_bounding_box(TET[:3])

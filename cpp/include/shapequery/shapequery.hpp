@@ -11,6 +11,7 @@
 #include "shapequery/gaussian_curvature.hpp"
 #include "shapequery/mass_properties.hpp"
 #include "shapequery/bounding_cylinder.hpp"
+#include "shapequery/cancel.hpp"
 #include "shapequery/bounding_sphere.hpp"
 #include "shapequery/convex_hull.hpp"
 #include "shapequery/in_convex_hull.hpp"

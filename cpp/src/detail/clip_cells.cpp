@@ -99,7 +99,9 @@ void clip_cells(const Triangulation& t, const Incidence& inc, const PointsView& 
       }
       return true;
     };
+    const CancelPoll cancel;
     for (index_t v = begin; v < end; ++v) {
+      cancel.every<64>(v - begin);
       const bool has_cell = inc.offsets[v + 1] > inc.offsets[v] && !bounds.empty;
       if (has_cell) {
         V3 pv{0, 0, 0};  // the clipping works relative to the point

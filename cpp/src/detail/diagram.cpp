@@ -151,7 +151,9 @@ void ridges_3(const Triangulation& t, const Incidence& inc, PowerDiagram& out) {
     Ridges& r = parts[w];
     Star star(t, inc);
     std::vector<index_t> seen;
+    const CancelPoll cancel;
     for (index_t k_a = begin; k_a < end; ++k_a) {
+      cancel.every(k_a - begin);
       const index_t a = order[k_a];
       star.load(a);
       seen.clear();

@@ -291,7 +291,9 @@ BoxCandidate exact_box(const PointsView& points, const HullTriangles& hull,
     for (index_t w = begin; w < end; ++w) {
       PairBest best;
       std::array<index_t, 4> sup{0, 0, 0, 0};
+      const CancelPoll cancel;
       for (std::size_t i = static_cast<std::size_t>(w); i < n_edges; i += static_cast<std::size_t>(workers)) {
+        cancel.poll();  // n_edges pairs follow
         const auto& E1 = h.edges[i];
         for (std::size_t j = i + 1; j < n_edges; ++j) {
           const auto& E2 = h.edges[j];

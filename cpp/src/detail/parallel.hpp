@@ -7,10 +7,12 @@
 #include <cstdlib>
 #include <exception>
 #include <memory>
+#include <system_error>
 #include <thread>
 #include <utility>
 #include <vector>
 
+#include "detail/cancel.hpp"
 #include "shapequery/types.hpp"
 
 namespace shapequery::detail {
@@ -29,7 +31,11 @@ inline int worker_count(index_t work, index_t grain = index_t{1} << 16) {
 }
 
 /// Calls fn(worker, begin, end) on `workers` contiguous slices of [0, n), the
-/// first on the calling thread; rethrows the first exception a worker threw.
+/// first on the calling thread; rethrows the first exception a worker threw,
+/// after joining them all. The workers see the caller's cancellation flag. A
+/// worker the system cannot start (std::system_error: no memory for its stack,
+/// a thread limit) has its slice run on the calling thread instead, with the
+/// same worker number, so results do not change.
 template <class Fn>
 void parallel_for(index_t n, int workers, Fn&& fn) {
   if (workers <= 1 || n < 2) {
@@ -40,19 +46,27 @@ void parallel_for(index_t n, int workers, Fn&& fn) {
   std::vector<std::thread> threads;
   threads.reserve(static_cast<std::size_t>(workers - 1));
   const auto slice = [&](int w) { return n * w / workers; };
-  for (int w = 1; w < workers; ++w)
-    threads.emplace_back([&, w] {
-      try {
-        fn(w, slice(w), slice(w + 1));
-      } catch (...) {
-        errors[w] = std::current_exception();
-      }
-    });
-  try {
-    fn(0, index_t{0}, slice(1));
-  } catch (...) {
-    errors[0] = std::current_exception();
+  const auto run = [&](int w) {
+    try {
+      fn(w, slice(w), slice(w + 1));
+    } catch (...) {
+      errors[w] = std::current_exception();
+    }
+  };
+  const std::atomic<bool>* const flag = cancel_flag();
+  int started = 1;
+  for (; started < workers; ++started) {
+    try {
+      threads.emplace_back([&, w = started] {
+        cancel_flag() = flag;
+        run(w);
+      });
+    } catch (const std::system_error&) {
+      break;
+    }
   }
+  run(0);
+  for (int w = started; w < workers; ++w) run(w);
   for (auto& t : threads) t.join();
   for (auto& e : errors)
     if (e) std::rethrow_exception(e);

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "detail/cancel.hpp"
 #include "detail/kernel.hpp"
 #include "detail/parallel.hpp"
 #include "detail/vertex_groups.hpp"
@@ -62,13 +63,28 @@ struct MakeInput {
   }
 };
 
-/// Inserts all points into `tr` (CGAL's spatially sorted range insertion).
+/// Points per insertion batch: between batches the insertion polls the
+/// cancellation flag, so a batch must take well under 0.5 s even on a loaded
+/// machine (2^14 points took 0.3 s on one core at a load of 15). Parallel
+/// insertion slows down far more under load (2^15 points on two threads: 1.6
+/// to 4 s), so its batches are smaller. CGAL sorts each batch spatially; the
+/// batches cost no measurable time (benchmarks/README.md).
+constexpr index_t insertion_batch = index_t{1} << 14;
+constexpr index_t parallel_insertion_batch = index_t{1} << 12;
+
+/// Inserts all points into `tr` (CGAL's spatially sorted range insertion, a
+/// batch at a time); throws Cancelled between batches when asked to.
 template <class Tr, int Dim>
-void insert_points(Tr& tr, const PointsView& points, const double* weights) {
+void insert_points(Tr& tr, const PointsView& points, const double* weights,
+                   index_t batch = insertion_batch) {
   using Point = typename Tr::Point;
   const MakeInput<Point, Dim> make{points.data, weights};
   auto first = boost::make_transform_iterator(boost::counting_iterator<index_t>(0), make);
-  tr.insert(first, first + points.n);
+  for (index_t begin = 0; begin < points.n; begin += batch) {
+    check_cancelled();
+    tr.insert(first + begin, first + std::min(points.n, begin + batch));
+  }
+  check_cancelled();
 }
 
 /// Builds a 3-D triangulation sequentially or, when Tr is concurrent, with
@@ -80,7 +96,8 @@ auto with_triangulation_3(const PointsView& points, const double* weights, int t
     typename ParallelTr::Lock_data_structure locks(bounding_box(points), 50);
     ParallelTr tr(&locks);
     tbb::task_arena arena(threads);
-    arena.execute([&] { insert_points<ParallelTr, 3>(tr, points, weights); });
+    arena.execute(
+        [&] { insert_points<ParallelTr, 3>(tr, points, weights, parallel_insertion_batch); });
     return fn(tr);
   }
 #else
