@@ -139,13 +139,16 @@ def test_brute_force_on_tiny_hulls(seed):
     assert best <= exact * (1 + 1e-3)
 
 
-# Needles 2.5e10 long and about 1 wide, on which "fast" and "search" never returned: the
-# pattern search's end depended on its progress, which such a narrow valley never stops giving.
+# Needles 2.5e10 long and 1 to 2000 wide, on which "search" (the first) and "fast" (the second)
+# did not return in a minute: the pattern search's end depended on its progress, which such a
+# narrow valley never stops giving.
 NEEDLES = [
     [[1223331986.0, -0.0, 1.0], [1020658896.0, -1.0, 0.0], [12687681224.0, 1.0, -1.0],
      [-12312318776.0, -1.0, 0.0]],
-    [[-17011345883.0, -72.0, -945.0], [-2446778656.0, 95.0, 36.0],
-     [-12605922747.0, 594.0, 891.0], [7988654117.0, -818.0, 732.0]],
+    [[11685747671.131277, 161.7048444196604, 825.6124984484982],
+     [16641615758.886002, 0.24956514050236986, -1113.0927526797261],
+     [-1063938282.34851, -1374.1918074068435, -898.9146904788744],
+     [-8358384241.113998, -806.0720906259321, 1074.0089416857077]],
 ]
 NEEDLE_CHILD = """
 import json, sys

@@ -17,7 +17,13 @@
 #include <tbb/task_arena.h>
 #endif
 
+#include <CGAL/Spatial_sort_traits_adapter_2.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
+#include <CGAL/spatial_sort.h>
+
 #include <algorithm>
+#include <numeric>
+#include <type_traits>
 #include <string>
 #include <vector>
 
@@ -63,23 +69,53 @@ struct MakeInput {
   }
 };
 
+/// The k-th point of `order`, for CGAL's range insertion.
+template <class Point, int Dim>
+struct SortedInput {
+  MakeInput<Point, Dim> make;
+  const std::size_t* order = nullptr;
+  std::pair<Point, index_t> operator()(index_t k) const {
+    return make(static_cast<index_t>(order[k]));
+  }
+};
+
 /// Points per insertion batch: between batches the insertion polls the
 /// cancellation flag, so a batch must take well under 0.5 s even on a loaded
 /// machine (2^14 points took 0.3 s on one core at a load of 15). Parallel
 /// insertion slows down far more under load (2^15 points on two threads: 1.6
-/// to 4 s), so its batches are smaller. CGAL sorts each batch spatially; the
-/// batches cost no measurable time (benchmarks/README.md).
+/// to 4 s), so its batches are smaller. CGAL sorts each batch spatially again:
+/// sequential Delaunay of 10^6 random points took 7.6 CPU s with and without
+/// the batches.
 constexpr index_t insertion_batch = index_t{1} << 14;
 constexpr index_t parallel_insertion_batch = index_t{1} << 12;
 
 /// Inserts all points into `tr` (CGAL's spatially sorted range insertion, a
-/// batch at a time); throws Cancelled between batches when asked to.
+/// batch at a time); throws Cancelled between batches when asked to. The
+/// points are sorted once, and the batches are consecutive in that order: each
+/// is then a compact region, and its insertions stay in cache (batches in input
+/// order scattered each over the whole triangulation: 1.7 times the CPU time
+/// on 300,000 random points).
+/// For parallel insertion the same holds less certainly: threads inserting
+/// into one compact batch meet on more locks (not measured on a quiet machine).
 template <class Tr, int Dim>
 void insert_points(Tr& tr, const PointsView& points, const double* weights,
                    index_t batch = insertion_batch) {
   using Point = typename Tr::Point;
   const MakeInput<Point, Dim> make{points.data, weights};
-  auto first = boost::make_transform_iterator(boost::counting_iterator<index_t>(0), make);
+  std::vector<std::size_t> order(static_cast<std::size_t>(points.n));  // the sort's key type
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  if (points.n > batch) {
+    using Bare = std::conditional_t<Dim == 2, Kernel::Point_2, Kernel::Point_3>;
+    std::vector<Bare> bare(static_cast<std::size_t>(points.n));
+    const MakeInput<Bare, Dim> make_bare{points.data, nullptr};
+    for (index_t i = 0; i < points.n; ++i) bare[i] = make_bare(i).first;
+    using Pmap = typename CGAL::Pointer_property_map<Bare>::type;
+    using Traits = std::conditional_t<Dim == 2, CGAL::Spatial_sort_traits_adapter_2<Kernel, Pmap>,
+                                      CGAL::Spatial_sort_traits_adapter_3<Kernel, Pmap>>;
+    CGAL::spatial_sort(order.begin(), order.end(), Traits(CGAL::make_property_map(bare)));
+  }
+  const SortedInput<Point, Dim> input{make, order.data()};
+  auto first = boost::make_transform_iterator(boost::counting_iterator<index_t>(0), input);
   for (index_t begin = 0; begin < points.n; begin += batch) {
     check_cancelled();
     tr.insert(first + begin, first + std::min(points.n, begin + batch));
