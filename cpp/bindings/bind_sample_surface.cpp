@@ -9,6 +9,7 @@ void bind_sample_surface(py::module_& m) {
       [](const CArray<double>& vertices, const std::optional<CArray<std::int64_t>>& offsets,
          const CArray<std::int64_t>& indices, index_t count, std::uint64_t seed) {
         const MeshView mesh = as_mesh_view(vertices, offsets, indices);
+        expect_work(count);
         return without_gil([&] { return sample_surface(mesh, count, {seed}); });
       },
       SHAPEQUERY_MESH_ARGS, py::arg("count"), py::arg("seed"));

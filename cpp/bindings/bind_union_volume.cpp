@@ -12,6 +12,7 @@ void bind_union_volume(py::module_& m) {
       [](const CArray<double>& centers, const CArray<double>& radii, UnionVolumeMethod method,
          std::int64_t samples, std::uint64_t seed, int threads) {
         const BallsView balls = as_balls_view(centers, radii);
+        if (method == UnionVolumeMethod::monte_carlo) expect_work(samples);
         return without_gil(
             [&] { return union_volume(balls, {method, samples, seed, threads}); });
       },

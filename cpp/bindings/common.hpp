@@ -127,6 +127,17 @@ class SHAPEQUERY_HIDDEN RecordClass : public py::class_<Record> {
   }
 };
 
+/// Rows of the arrays (and items asked for, see expect_work) of the binding
+/// call being prepared on this thread: the view helpers below add to it and
+/// without_gil reads and clears it. A call on fewer than `small_call_rows` runs
+/// on the calling thread: it ends in milliseconds, and a thread of its own
+/// would cost more than the call (20 us quiet, 150-300 us on a loaded machine).
+inline thread_local index_t pending_rows = 0;
+constexpr index_t small_call_rows = 4096;
+
+/// Counts `items` of work that no array's length tells (e.g. Monte Carlo samples).
+inline void expect_work(index_t items) { pending_rows += items; }
+
 /// Checks dimensions only (contents are checked by the core's check_mesh) and
 /// returns a view over the caller's memory; the arrays must outlive the call.
 inline MeshView as_mesh_view(const CArray<double>& vertices,
@@ -134,6 +145,7 @@ inline MeshView as_mesh_view(const CArray<double>& vertices,
                              const CArray<std::int64_t>& indices) {
   if (vertices.ndim() != 2 || vertices.shape(1) != 3)
     throw InvalidInput("vertices must have shape (n, 3)");
+  expect_work(vertices.shape(0) + indices.shape(0));
   if (!offsets) {
     if (indices.ndim() != 2 || indices.shape(1) != 3)
       throw InvalidInput("faces must have shape (m, 3) when offsets is None");
@@ -166,6 +178,7 @@ inline PointsView as_points_view(const CArray<double>& points, const char* name,
     for (int d : dims) allowed += (allowed.empty() ? "" : " or ") + std::to_string(d);
     throw InvalidInput(std::string(name) + " must have shape (n, " + allowed + ")");
   }
+  expect_work(points.shape(0));
   return points_view(points.data(), points.shape(0), static_cast<int>(points.shape(1)));
 }
 
@@ -178,6 +191,7 @@ VectorView<T> vector_of(const CArray<T>& values, index_t n, const char* name, co
                        ",): one entry per " + per + ", got " + std::to_string(values.ndim()) +
                        " dimensions");
   check_length(name, n, per, values.shape(0));
+  expect_work(values.shape(0));
   return VectorView<T>{values.data(), values.shape(0)};
 }
 
@@ -197,8 +211,8 @@ inline bool on_main_thread() { return PyThread_get_thread_ident() == main_thread
 /// wakes every 50 ms to run Python's signal handlers: when one raises (Ctrl-C:
 /// KeyboardInterrupt), fn is cancelled through a CancelScope, waited for (it
 /// unwinds in milliseconds, freeing its memory and joining its workers), and
-/// the handler's exception propagates. Elsewhere, or when no thread can be
-/// started, fn runs on the calling thread.
+/// the handler's exception propagates. Elsewhere, for small calls (see
+/// pending_rows), or when no thread can be started, fn runs on the calling thread.
 template <class Fn>
 auto without_gil(Fn&& fn) {
   using Result = std::invoke_result_t<Fn&>;
@@ -208,7 +222,8 @@ auto without_gil(Fn&& fn) {
       return 0;
     });
   } else {
-    if (!on_main_thread()) {
+    const index_t rows = std::exchange(pending_rows, 0);
+    if (!on_main_thread() || rows < small_call_rows) {
       py::gil_scoped_release release;
       return fn();
     }

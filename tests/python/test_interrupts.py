@@ -104,7 +104,9 @@ SMALL, BIG = 1000, 2_000_000
     "power_crust": """
 points = sphere(60_000)  # poles cost about as much as the crust: few, signalled early
 poles = {n: sq.poles(points[:n]) for n in (1000, 60_000)}
-def run(n): sq.power_crust(points[:n], poles=poles[n])
+# one thread: TBB's parallel regular triangulation on an oversubscribed machine takes
+# seconds per insertion batch (100,000 poles: 145 to 184 s on two threads, 10 s on one)
+def run(n): sq.power_crust(points[:n], poles=poles[n], threads=1)
 SMALL, BIG = 1000, 60_000
 SIGNAL_AFTER = 0.5
 """,

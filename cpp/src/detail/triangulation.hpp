@@ -89,12 +89,19 @@ struct SortedInput {
 constexpr index_t insertion_batch = index_t{1} << 14;
 constexpr index_t parallel_insertion_batch = index_t{1} << 12;
 
+/// Points per spatial sort before the insertion: the sort of 3 * 10^6 points
+/// at once took 2.5 to 4.5 s on a loaded machine, with no poll. Each chunk's
+/// order starts over the whole space, and its insertions wander further: with
+/// 2^17-point chunks sequential Delaunay of 10^6 points took 1.5 times the CPU
+/// time of one sort, so the chunks are as large as the latency allows.
+constexpr index_t sort_chunk = index_t{1} << 19;
+
 /// Inserts all points into `tr` (CGAL's spatially sorted range insertion, a
 /// batch at a time); throws Cancelled between batches when asked to. The
-/// points are sorted once, and the batches are consecutive in that order: each
-/// is then a compact region, and its insertions stay in cache (batches in input
-/// order scattered each over the whole triangulation: 1.7 times the CPU time
-/// on 300,000 random points).
+/// points are sorted (a chunk at a time), and the batches are consecutive in
+/// that order: each is then a compact region, and its insertions stay in cache
+/// (batches in input order scattered each over the whole triangulation: 1.7
+/// times the CPU time on 300,000 random points).
 /// For parallel insertion the same holds less certainly: threads inserting
 /// into one compact batch meet on more locks (not measured on a quiet machine).
 template <class Tr, int Dim>
@@ -112,7 +119,12 @@ void insert_points(Tr& tr, const PointsView& points, const double* weights,
     using Pmap = typename CGAL::Pointer_property_map<Bare>::type;
     using Traits = std::conditional_t<Dim == 2, CGAL::Spatial_sort_traits_adapter_2<Kernel, Pmap>,
                                       CGAL::Spatial_sort_traits_adapter_3<Kernel, Pmap>>;
-    CGAL::spatial_sort(order.begin(), order.end(), Traits(CGAL::make_property_map(bare)));
+    const Traits traits(CGAL::make_property_map(bare));
+    for (index_t begin = 0; begin < points.n; begin += sort_chunk) {
+      check_cancelled();
+      const auto end = static_cast<std::size_t>(std::min(points.n, begin + sort_chunk));
+      CGAL::spatial_sort(order.begin() + begin, order.begin() + end, traits);
+    }
   }
   const SortedInput<Point, Dim> input{make, order.data()};
   auto first = boost::make_transform_iterator(boost::counting_iterator<index_t>(0), input);
