@@ -93,8 +93,9 @@ constexpr index_t parallel_insertion_batch = index_t{1} << 12;
 /// at once took 2.5 to 4.5 s on a loaded machine, with no poll. Each chunk's
 /// order starts over the whole space, and its insertions wander further: with
 /// 2^17-point chunks sequential Delaunay of 10^6 points took 1.5 times the CPU
-/// time of one sort, so the chunks are as large as the latency allows.
-constexpr index_t sort_chunk = index_t{1} << 19;
+/// time of one sort, with 2^19 1.2 times; with 2^20 it is one sort (7.3 CPU s,
+/// as without batches), and a chunk's sort still ends well within a second.
+constexpr index_t sort_chunk = index_t{1} << 20;
 
 /// Inserts all points into `tr` (CGAL's spatially sorted range insertion, a
 /// batch at a time); throws Cancelled between batches when asked to. The
