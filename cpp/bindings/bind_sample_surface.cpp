@@ -10,6 +10,7 @@ void bind_sample_surface(py::module_& m) {
          const CArray<std::int64_t>& indices, index_t count, std::uint64_t seed) {
         Snapshot snapshot;
         const MeshView mesh = as_mesh_view(snapshot, vertices, offsets, indices);
+        expect_work(count);
         return without_gil([&] { return sample_surface(mesh, count, {seed}); });
       },
       SHAPEQUERY_MESH_ARGS, py::arg("count"), py::arg("seed"));

@@ -13,6 +13,7 @@ void bind_union_volume(py::module_& m) {
          std::int64_t samples, std::uint64_t seed, int threads) {
         Snapshot snapshot;
         const BallsView balls = as_balls_view(snapshot, centers, radii);
+        if (method == UnionVolumeMethod::monte_carlo) expect_work(samples);
         return without_gil(
             [&] { return union_volume(balls, {method, samples, seed, threads}); });
       },

@@ -10,15 +10,24 @@
 #include <pybind11/stl.h>
 
 #include <array>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <cstring>
+#include <exception>
 #include <initializer_list>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <system_error>
+#include <thread>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
+#include "shapequery/cancel.hpp"
 #include "shapequery/error.hpp"
 #include "shapequery/points.hpp"
 #include "shapequery/types.hpp"
@@ -164,6 +173,17 @@ class SHAPEQUERY_HIDDEN RecordClass : public py::class_<Record> {
   }
 };
 
+/// Rows of the arrays (and items asked for, see expect_work) of the binding
+/// call being prepared on this thread: the view helpers below add to it and
+/// without_gil reads and clears it. A call on fewer than `small_call_rows` runs
+/// on the calling thread: it ends in milliseconds, and a thread of its own
+/// would cost more than the call (20 us quiet, 150-300 us on a loaded machine).
+inline thread_local index_t pending_rows = 0;
+constexpr index_t small_call_rows = 4096;
+
+/// Counts `items` of work that no array's length tells (e.g. Monte Carlo samples).
+inline void expect_work(index_t items) { pending_rows += items; }
+
 /// Checks dimensions only (contents are checked by the core's check_mesh) and
 /// returns a view over `snapshot`'s memory for the arrays.
 inline MeshView as_mesh_view(Snapshot& snapshot, const CArray<double>& vertices,
@@ -171,6 +191,7 @@ inline MeshView as_mesh_view(Snapshot& snapshot, const CArray<double>& vertices,
                              const CArray<std::int64_t>& indices) {
   if (vertices.ndim() != 2 || vertices.shape(1) != 3)
     throw InvalidInput("vertices must have shape (n, 3)");
+  expect_work(vertices.shape(0) + indices.shape(0));
   if (!offsets) {
     if (indices.ndim() != 2 || indices.shape(1) != 3)
       throw InvalidInput("faces must have shape (m, 3) when offsets is None");
@@ -204,6 +225,7 @@ inline PointsView as_points_view(Snapshot& snapshot, const CArray<double>& point
     for (int d : dims) allowed += (allowed.empty() ? "" : " or ") + std::to_string(d);
     throw InvalidInput(std::string(name) + " must have shape (n, " + allowed + ")");
   }
+  expect_work(points.shape(0));
   return points_view(snapshot(points), points.shape(0), static_cast<int>(points.shape(1)));
 }
 
@@ -217,6 +239,7 @@ VectorView<T> vector_of(Snapshot& snapshot, const CArray<T>& values, index_t n, 
                        ",): one entry per " + per + ", got " + std::to_string(values.ndim()) +
                        " dimensions");
   check_length(name, n, per, values.shape(0));
+  expect_work(values.shape(0));
   return VectorView<T>{snapshot(values), values.shape(0)};
 }
 
@@ -227,11 +250,75 @@ inline BallsView as_balls_view(Snapshot& snapshot, const CArray<double>& centers
   return BallsView{c, vector_of(snapshot, radii, c.n, "radii", "center")};
 }
 
+/// Python's main thread, the one that runs signal handlers (set when the module is imported).
+inline unsigned long main_thread_ident = 0;
+
+inline bool on_main_thread() { return PyThread_get_thread_ident() == main_thread_ident; }
+
 /// Runs fn() with the GIL released; the core touches no Python objects.
+/// On Python's main thread fn runs on a thread of its own while this one
+/// wakes every 50 ms to run Python's signal handlers: when one raises (Ctrl-C:
+/// KeyboardInterrupt), fn is cancelled through a CancelScope, waited for (it
+/// unwinds in milliseconds, freeing its memory and joining its workers), and
+/// the handler's exception propagates. Elsewhere, for small calls (see
+/// pending_rows), or when no thread can be started, fn runs on the calling thread.
 template <class Fn>
 auto without_gil(Fn&& fn) {
-  py::gil_scoped_release release;
-  return fn();
+  using Result = std::invoke_result_t<Fn&>;
+  if constexpr (std::is_void_v<Result>) {
+    without_gil([&] {
+      fn();
+      return 0;
+    });
+  } else {
+    const index_t rows = std::exchange(pending_rows, 0);
+    if (!on_main_thread() || rows < small_call_rows) {
+      py::gil_scoped_release release;
+      return fn();
+    }
+    std::atomic<bool> cancel{false};
+    std::mutex mutex;
+    std::condition_variable finished;
+    bool done = false;
+    std::optional<Result> result;
+    std::exception_ptr error;
+    std::thread worker;
+    try {
+      worker = std::thread([&] {
+        const CancelScope scope(cancel);
+        try {
+          result.emplace(fn());
+        } catch (...) {
+          error = std::current_exception();
+        }
+        const std::lock_guard<std::mutex> lock(mutex);
+        done = true;
+        finished.notify_one();
+      });
+    } catch (const std::system_error&) {
+      py::gil_scoped_release release;
+      return fn();
+    }
+    const auto wait = [&](auto slice) {
+      py::gil_scoped_release release;
+      std::unique_lock<std::mutex> lock(mutex);
+      return finished.wait_for(lock, slice, [&] { return done; });
+    };
+    bool interrupted = false;
+    while (!wait(std::chrono::milliseconds(50))) {
+      if (PyErr_CheckSignals() != 0) {  // a handler raised: its exception is pending
+        interrupted = true;
+        cancel.store(true, std::memory_order_relaxed);
+        while (!wait(std::chrono::hours(1))) {
+        }
+        break;
+      }
+    }
+    worker.join();
+    if (interrupted) throw py::error_already_set();
+    if (error) std::rethrow_exception(error);
+    return std::move(*result);
+  }
 }
 
 }  // namespace shapequery::bindings

@@ -17,10 +17,17 @@
 #include <tbb/task_arena.h>
 #endif
 
+#include <CGAL/Spatial_sort_traits_adapter_2.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
+#include <CGAL/spatial_sort.h>
+
 #include <algorithm>
+#include <numeric>
+#include <type_traits>
 #include <string>
 #include <vector>
 
+#include "detail/cancel.hpp"
 #include "detail/kernel.hpp"
 #include "detail/parallel.hpp"
 #include "detail/vertex_groups.hpp"
@@ -62,13 +69,71 @@ struct MakeInput {
   }
 };
 
-/// Inserts all points into `tr` (CGAL's spatially sorted range insertion).
+/// The k-th point of `order`, for CGAL's range insertion.
+template <class Point, int Dim>
+struct SortedInput {
+  MakeInput<Point, Dim> make;
+  const std::size_t* order = nullptr;
+  std::pair<Point, index_t> operator()(index_t k) const {
+    return make(static_cast<index_t>(order[k]));
+  }
+};
+
+/// Points per insertion batch: between batches the insertion polls the
+/// cancellation flag, so a batch must take well under 0.5 s even on a loaded
+/// machine (2^14 points took 0.3 s on one core at a load of 15). Parallel
+/// insertion slows down far more under load (2^15 points on two threads: 1.6
+/// to 4 s), so its batches are smaller. CGAL sorts each batch spatially again:
+/// sequential Delaunay of 10^6 random points took 7.6 CPU s with and without
+/// the batches.
+constexpr index_t insertion_batch = index_t{1} << 14;
+constexpr index_t parallel_insertion_batch = index_t{1} << 12;
+
+/// Points per spatial sort before the insertion: the sort of 3 * 10^6 points
+/// at once took 2.5 to 4.5 s on a loaded machine, with no poll. Each chunk's
+/// order starts over the whole space, and its insertions wander further: with
+/// 2^17-point chunks sequential Delaunay of 10^6 points took 1.5 times the CPU
+/// time of one sort, with 2^19 1.2 times; with 2^20 it is one sort (7.3 CPU s,
+/// as without batches), and a chunk's sort still ends well within a second.
+constexpr index_t sort_chunk = index_t{1} << 20;
+
+/// Inserts all points into `tr` (CGAL's spatially sorted range insertion, a
+/// batch at a time); throws Cancelled between batches when asked to. The
+/// points are sorted (a chunk at a time), and the batches are consecutive in
+/// that order: each is then a compact region, and its insertions stay in cache
+/// (batches in input order scattered each over the whole triangulation: 1.7
+/// times the CPU time on 300,000 random points).
+/// For parallel insertion the same holds less certainly: threads inserting
+/// into one compact batch meet on more locks (not measured on a quiet machine).
 template <class Tr, int Dim>
-void insert_points(Tr& tr, const PointsView& points, const double* weights) {
+void insert_points(Tr& tr, const PointsView& points, const double* weights,
+                   index_t batch = insertion_batch) {
   using Point = typename Tr::Point;
   const MakeInput<Point, Dim> make{points.data, weights};
-  auto first = boost::make_transform_iterator(boost::counting_iterator<index_t>(0), make);
-  tr.insert(first, first + points.n);
+  std::vector<std::size_t> order(static_cast<std::size_t>(points.n));  // the sort's key type
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  if (points.n > batch) {
+    using Bare = std::conditional_t<Dim == 2, Kernel::Point_2, Kernel::Point_3>;
+    std::vector<Bare> bare(static_cast<std::size_t>(points.n));
+    const MakeInput<Bare, Dim> make_bare{points.data, nullptr};
+    for (index_t i = 0; i < points.n; ++i) bare[i] = make_bare(i).first;
+    using Pmap = typename CGAL::Pointer_property_map<Bare>::type;
+    using Traits = std::conditional_t<Dim == 2, CGAL::Spatial_sort_traits_adapter_2<Kernel, Pmap>,
+                                      CGAL::Spatial_sort_traits_adapter_3<Kernel, Pmap>>;
+    const Traits traits(CGAL::make_property_map(bare));
+    for (index_t begin = 0; begin < points.n; begin += sort_chunk) {
+      check_cancelled();
+      const auto end = static_cast<std::size_t>(std::min(points.n, begin + sort_chunk));
+      CGAL::spatial_sort(order.begin() + begin, order.begin() + end, traits);
+    }
+  }
+  const SortedInput<Point, Dim> input{make, order.data()};
+  auto first = boost::make_transform_iterator(boost::counting_iterator<index_t>(0), input);
+  for (index_t begin = 0; begin < points.n; begin += batch) {
+    check_cancelled();
+    tr.insert(first + begin, first + std::min(points.n, begin + batch));
+  }
+  check_cancelled();
 }
 
 /// Builds a 3-D triangulation sequentially or, when Tr is concurrent, with
@@ -80,7 +145,8 @@ auto with_triangulation_3(const PointsView& points, const double* weights, int t
     typename ParallelTr::Lock_data_structure locks(bounding_box(points), 50);
     ParallelTr tr(&locks);
     tbb::task_arena arena(threads);
-    arena.execute([&] { insert_points<ParallelTr, 3>(tr, points, weights); });
+    arena.execute(
+        [&] { insert_points<ParallelTr, 3>(tr, points, weights, parallel_insertion_batch); });
     return fn(tr);
   }
 #else
