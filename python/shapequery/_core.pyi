@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AxisAlignedBox', 'Ball', 'BoundaryRule', 'BoxMethod', 'Centroid', 'CentroidMethod', 'Circle', 'ClippedCells', 'Closure', 'ConvexHull', 'Cylinder', 'HullMethod', 'InsideMethod', 'MassProperties', 'MassPropertiesResult', 'NormalWeighting', 'OrientedBox', 'Poles', 'PowerCrust', 'PowerDiagram', 'SimplicialComplex', 'SphereMethod', 'SurfaceSamples', 'Topology', 'Triangulation', 'UnionBoundaryDistance', 'UnionVolume', 'UnionVolumeMethod', 'VertexArea', 'aabb', 'angle_deficits', 'bounding_cylinder', 'bounding_sphere', 'centroid', 'check_mesh', 'contains', 'convex_hull', 'delaunay', 'dual_shape', 'face_areas', 'face_normals', 'freeze', 'gaussian_curvature', 'in_convex_hull', 'locate', 'mass_properties', 'minimal_enclosing_ball', 'minimal_enclosing_ball_of_balls', 'minimal_enclosing_circle', 'oriented_bounding_box', 'poles', 'power_crust', 'power_diagram', 'regular_triangulation', 'sample_surface', 'topology', 'union_boundary_distance', 'union_distance', 'union_volume', 'vertex_areas', 'vertex_normals', 'voronoi', 'winding_number']
+__all__: list[str] = ['AxisAlignedBox', 'Ball', 'BoundaryRule', 'BoxMethod', 'Centroid', 'CentroidMethod', 'Circle', 'ClippedCells', 'Closure', 'ConvexDecomposition', 'ConvexHull', 'Cylinder', 'HullMethod', 'InsideMethod', 'MassProperties', 'MassPropertiesResult', 'NormalWeighting', 'OrientedBox', 'Poles', 'PowerCrust', 'PowerDiagram', 'SimplicialComplex', 'SphereMethod', 'SurfaceSamples', 'Topology', 'Triangulation', 'UnionBoundaryDistance', 'UnionVolume', 'UnionVolumeMethod', 'VertexArea', 'aabb', 'angle_deficits', 'bounding_cylinder', 'bounding_sphere', 'centroid', 'check_mesh', 'contains', 'convex_decomposition', 'convex_hull', 'delaunay', 'dual_shape', 'face_areas', 'face_normals', 'freeze', 'gaussian_curvature', 'in_convex_hull', 'locate', 'mass_properties', 'minimal_enclosing_ball', 'minimal_enclosing_ball_of_balls', 'minimal_enclosing_circle', 'oriented_bounding_box', 'poles', 'power_crust', 'power_diagram', 'regular_triangulation', 'sample_surface', 'topology', 'union_boundary_distance', 'union_distance', 'union_volume', 'vertex_areas', 'vertex_normals', 'voronoi', 'winding_number']
 class AxisAlignedBox:
     @property
     def lower(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -132,6 +132,40 @@ class Centroid:
         ...
     @property
     def standard_error(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+class ConvexDecomposition:
+    @property
+    def center(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def centers(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def slivers(self) -> int:
+        ...
+    @property
+    def surface_center(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def surface_centers(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def triangle_offsets(self) -> numpy.typing.NDArray[numpy.int64]:
+        ...
+    @property
+    def triangles(self) -> numpy.typing.NDArray[numpy.int64]:
+        ...
+    @property
+    def vertex_offsets(self) -> numpy.typing.NDArray[numpy.int64]:
+        ...
+    @property
+    def vertices(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def volume(self) -> float:
+        ...
+    @property
+    def volumes(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
 class Topology:
     @property
@@ -598,8 +632,11 @@ class CentroidMethod:
       monte_carlo
     
       volume
+    
+      convex_decomposition
     """
     __members__: typing.ClassVar[dict[str, CentroidMethod]]
+    convex_decomposition: typing.ClassVar[CentroidMethod]
     monte_carlo: typing.ClassVar[CentroidMethod]
     surface: typing.ClassVar[CentroidMethod]
     vertices: typing.ClassVar[CentroidMethod]
@@ -837,6 +874,8 @@ def centroid(vertices: numpy.typing.NDArray[numpy.float64], offsets: numpy.typin
 def check_mesh(vertices: numpy.typing.NDArray[numpy.float64], offsets: numpy.typing.NDArray[numpy.int64] | None, indices: numpy.typing.NDArray[numpy.int64]) -> None:
     ...
 def contains(vertices: numpy.typing.NDArray[numpy.float64], offsets: numpy.typing.NDArray[numpy.int64] | None, indices: numpy.typing.NDArray[numpy.int64], points: numpy.typing.NDArray[numpy.float64], method: InsideMethod, beta: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.uint8]:
+    ...
+def convex_decomposition(vertices: numpy.typing.NDArray[numpy.float64], offsets: numpy.typing.NDArray[numpy.int64] | None, indices: numpy.typing.NDArray[numpy.int64]) -> ConvexDecomposition:
     ...
 def convex_hull(points: numpy.typing.NDArray[numpy.float64], method: HullMethod, merge_coplanar: bool) -> ConvexHull:
     ...
