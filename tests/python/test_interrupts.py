@@ -126,7 +126,7 @@ SMALL, BIG = 1000, 2_000_000
 centers = rng.random((1000, 3))
 radii = np.full(1000, 0.1)
 def run(samples): sq.union_volume(centers, radii, method="monte_carlo", samples=samples)
-SMALL, BIG = 1000, 10**10
+SMALL, BIG = 1000, 2**32 - 1  # the cap: hours of samples
 """,
     "oriented_bounding_box_exact": """
 points = sphere(20_000, noise=0)

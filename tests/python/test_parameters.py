@@ -91,6 +91,7 @@ TABLE: dict[str, tuple[Call, dict[str, Any], dict[str, str]]] = {
                   "closure": "choice"}),
     "contains": (sq.contains, {"mesh": SPHERE, "points": CENTERS},
                  {"mesh": "mesh", "points": "points", "method": "choice", "beta": "real"}),
+    "convex_decomposition": (sq.convex_decomposition, {"mesh": SPHERE}, {"mesh": "mesh"}),
     "convex_hull": (sq.convex_hull, {"points": CENTERS},
                     {"points": "points", "method": "choice", "merge_coplanar": "flag"}),
     "delaunay": (sq.delaunay, {"points": CENTERS}, {"points": "points", "threads": "threads"}),
