@@ -17,7 +17,7 @@ from _render import data_mesh, draw_mesh, frame, plt, save
 knot = data_mesh("trimesh/quadknot.obj")
 points, _ = sq.sample_surface(knot, 30_000, seed=0)
 scale = np.linalg.norm(knot.vertices.max(axis=0) - knot.vertices.min(axis=0))
-points += np.random.default_rng(0).normal(scale=1e-6 * scale, size=points.shape)
+points = points + np.random.default_rng(0).normal(scale=1e-6 * scale, size=points.shape)
 
 crust = sq.power_crust(points)
 inner = crust.labels > 0
