@@ -45,7 +45,8 @@ for kind in "${kinds[@]}"; do
     export ASAN_OPTIONS=detect_leaks=0:halt_on_error=1:abort_on_error=0
     export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
     step "ASan + UBSan: ctest"
-    ctest --test-dir "$build/address" --output-on-failure -j "$jobs"
+    # The latency tests time a release build: instrumented code is several times slower.
+    ctest --test-dir "$build/address" --output-on-failure -j "$jobs" -E "fraction of a second"
     step "ASan + UBSan: Python smoke"
     # Leak detection stays off: the interpreter keeps its allocations to exit.
     # libstdc++ too: ASan's __cxa_throw interceptor needs it loaded at start-up.
