@@ -77,7 +77,9 @@ for kind in "${kinds[@]}"; do
     printf '%s\n' called_from_lib:libtbb.so.12 called_from_lib:libtbbmalloc.so.2 \
       'race:tbb::detail::' 'race:Parallel_tag' mutex:__cxa_finalize \
       >"$build/thread/tsan.supp"
-    export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$build/thread/tsan.supp"
+    # The longest history: a TBB worker's access must keep its stack, or the suppressions
+    # above cannot match it (one report in three runs had "failed to restore the stack").
+    export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:history_size=7:suppressions=$build/thread/tsan.supp"
     # Four workers on any machine, so that every parallel path runs threaded.
     export SHAPEQUERY_NUM_THREADS=4
     step "TSan: C++ tests, 4 workers"
