@@ -11,6 +11,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike
 
+from . import _scale
 from ._errors import InvalidInputError
 from ._typing import Float64Array, Int8Array, MeshLike
 from ._validate import float_array
@@ -52,9 +53,12 @@ def _normal_labels(pl: Poles, normals: ArrayLike) -> tuple[Int8Array, Float64Arr
     m = len(pl)
     votes = np.zeros(m)
     counts = np.zeros(m)
+    # the cosines at a scale near 1: |d| of samples beyond about 1e154 would overflow
+    e = _scale.exponent(pl.points)
+    centers, points = _scale.down(np.asarray(pl.centers), e), _scale.down(np.asarray(pl.points), e)
     for k in range(2):
         j = pl.sample_poles[:, k]
-        d = pl.centers[j] - pl.points
+        d = centers[j] - points
         dist = np.linalg.norm(d, axis=1)
         cosine = -np.einsum("ij,ij->i", d, nrm) / np.where(dist > 0, dist * length, 1.0)
         votes += np.bincount(j, weights=cosine, minlength=m)

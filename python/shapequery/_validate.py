@@ -120,21 +120,27 @@ def finite_rows(array: np.ndarray, name: str) -> None:
 MAX_RADIUS = math.sqrt(np.finfo(np.float64).max)
 
 
-def radii_array(value: Any, name: str, *, count: int, per: str = "center") -> np.ndarray:
+def radii_array(value: Any, name: str, *, count: int, per: str = "center",
+                exponent: int = 0) -> np.ndarray:
     """(count,) float64 radii under the core's one rule (check_radii): finite, >= 0, and
-    with a finite square; in the core's words (check_length, check_radii)."""
+    with a finite square; in the core's words (check_length, check_radii). With
+    ``exponent``, the square of the radii times 2**-exponent, the scale the query
+    computes at (:mod:`shapequery._scale`), must be finite."""
     array = float_array(value, name, columns=None)
     if array.shape != (count,):
         got = f"{array.ndim} dimensions" if array.ndim != 1 else str(len(array))
         raise InvalidInputError(f"{name} must have shape ({count},): one entry per {per}, "
                                 f"got {got}")
+    scaled = np.ldexp(array, -exponent) if exponent else array
     with np.errstate(over="ignore", invalid="ignore"):
-        bad = np.flatnonzero(~(np.isfinite(array * array) & (array >= 0)))
+        bad = np.flatnonzero(~(np.isfinite(scaled * scaled) & (array >= 0)))
     if bad.size:
         i = int(bad[0])
+        with np.errstate(over="ignore"):
+            limit = float(np.ldexp(MAX_RADIUS, exponent))
         raise InvalidInputError(
             f"{name}[{i}] must be finite and >= 0, got {float(array[i])!r}; its square is a "
-            f"power weight, so a radius is at most {MAX_RADIUS!r}")
+            f"power weight, so a radius is at most {limit!r}")
     return array
 
 

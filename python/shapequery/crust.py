@@ -42,7 +42,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import _core
+from . import _core, _scale
 from ._mesh import Mesh
 from ._pole_labels import given_labels
 from ._shapes import SimplicialComplex
@@ -184,8 +184,8 @@ def label_poles(
     """
     p = points_array(points, "points")
     deep, margin = _check_options(deep_intersection, box_margin)
-    pl = _poles_of(p, poles, threads)
-    d = _core.power_crust(p, *_canonical_poles(pl), None, thread_count(threads), deep, margin,
+    _, ps, pls = _scaled(p, _poles_of(p, poles, threads))
+    d = _core.power_crust(ps, *_canonical_poles(pls), None, thread_count(threads), deep, margin,
                           False, False)
     return PoleLabels(d.labels, d.confidence, int(d.n_unlabeled))
 
@@ -270,15 +270,16 @@ def power_crust(
     ratio = (None if sampling_ratio is None else
              real(sampling_ratio, "sampling_ratio", minimum=0, open_minimum=True))
     pl = _poles_of(p, poles, threads)
+    e, ps, pls = _scaled(p, pl)  # computed at a scale near 1, the crust's vertices scaled back
     given = given_labels(pl, mesh, normals)
     m = len(pl)
     deferred = (np.zeros(m, dtype=np.bool_) if ratio is None
-                else _deferred_poles(p, pl, ratio, threads))
+                else _deferred_poles(ps, pls, ratio, threads))
 
     def build(kept: Int64Array) -> _core.PowerCrust:
-        used = pl if kept.size == m else _kept_poles(pl, kept)
+        used = pls if kept.size == m else _kept_poles(pls, kept)
         labels = None if given is None else np.ascontiguousarray(given[0][kept], dtype=np.int8)
-        return _core.power_crust(p, *_canonical_poles(used), labels, thread_count(threads), deep,
+        return _core.power_crust(ps, *_canonical_poles(used), labels, thread_count(threads), deep,
                                  margin, True, merge)
 
     kept = np.flatnonzero(~deferred)
@@ -291,7 +292,8 @@ def power_crust(
             deferred[conflict] = True
             kept = np.flatnonzero(~deferred)
             d = build(kept)
-    crust = Mesh.from_csr(d.vertices, d.face_offsets, d.face_indices)
+    crust = Mesh.from_csr(_scale.up(d.vertices, e, "a crust vertex"), d.face_offsets,
+                          d.face_indices)
     k = d.power_shape
     if kept.size == m:
         shape = SimplicialComplex(np.asarray(pl.centers), k.vertices, k.edges, k.triangles,
@@ -322,6 +324,18 @@ def power_crust(
         n_open_faces=int(d.n_open_faces),
         deferred=frozen(deferred),
     )
+
+
+def _scaled(p: Float64Array, pl: Poles) -> tuple[int, Float64Array, Poles]:
+    """k, and the samples and their poles times 2**-k (:mod:`shapequery._scale`): the
+    squared polar radii of samples beyond about 1e154 would overflow, and those of tiny
+    ones underflow. The same record when k = 0."""
+    k = _scale.exponent(p)
+    if not k:
+        return 0, p, pl
+    ps = _scale.down(p, k)
+    centers, radii = (_scale.down(np.asarray(a), k) for a in (pl.centers, pl.radii))
+    return k, ps, Poles(centers, radii, pl.sample_poles, pl.from_box, ps)
 
 
 def _nearest_sample_distance(p: Float64Array, threads: int | None) -> Float64Array:

@@ -18,6 +18,7 @@ from typing import TextIO, TypeVar
 import numpy as np
 from numpy.typing import ArrayLike
 
+from . import _scale
 from ._errors import DegenerateInputError
 from ._mesh import Mesh
 from ._shapes import Balls, SimplicialComplex
@@ -222,7 +223,12 @@ def medial_axis(
     balls = stage(3, "inner_balls", inner)
     def make_dual() -> SimplicialComplex:
         try:
-            return dual_shape(balls.centers, balls.radii)
+            # at the samples' scale near 1: radii of samples beyond about 1e154 square to
+            # inf (the combinatorics do not depend on the scale)
+            k = _scale.exponent(samples)
+            d = dual_shape(_scale.down(balls.centers, k), _scale.down(balls.radii, k))
+            return d if not k else SimplicialComplex(balls.centers, d.vertices, d.edges,
+                                                      d.triangles, d.tetrahedra)
         except DegenerateInputError:  # fewer than 4 inner balls, or coplanar ones
             return _empty_complex(balls.centers)
 

@@ -158,7 +158,9 @@ def check_poles(p: Float64Array, value: object) -> Poles:
     centers = points_array(value.centers, "poles.centers")
     finite_rows(centers, "poles.centers")
     m = len(centers)
-    radii = radii_array(value.radii, "poles.radii", count=m, per="pole")
+    # power_crust squares the radii at the samples' scale near 1 (crust._scaled)
+    radii = radii_array(value.radii, "poles.radii", count=m, per="pole",
+                        exponent=_scale.exponent(p))
     sample_poles = index_array(value.sample_poles, "poles.sample_poles", ndim=2)
     if sample_poles.shape[1:] != (2,) or len(sample_poles) != len(p):
         raise InvalidInputError(

@@ -154,6 +154,52 @@ def test_diagram_cells_and_union_volumes_scale_back_exactly(e: int) -> None:
     same(s(got_u.ball_volumes, -3 * e), want_u.ball_volumes)
 
 
+# a noisy sample of a sphere (largest coordinate in [0.5, 1)) and its outward normals
+_G = np.random.default_rng(4).normal(size=(400, 3))
+SPHERE_NORMALS = _G / np.linalg.norm(_G, axis=1, keepdims=True)
+SPHERE_SAMPLE = 0.75 * SPHERE_NORMALS * (1 + 1e-3 * np.random.default_rng(5).random((400, 1)))
+assert 0.5 <= np.abs(SPHERE_SAMPLE).max() < 1
+
+
+def _crust(e: int, **options: Any) -> tuple[Any, ...]:
+    c = sq.power_crust(s(SPHERE_SAMPLE, e), **options)
+    shape = c.power_shape
+    return (s(c.mesh.vertices, -e), c.mesh.offsets, c.mesh.indices, c.labels, c.confidence,
+            c.face_poles, c.deferred, c.n_open_faces, s(c.poles.centers, -e),
+            s(shape.points, -e), shape.edges, shape.triangles, shape.tetrahedra)
+
+
+def _medial_axis(e: int, **options: Any) -> tuple[Any, ...]:
+    m = sq.medial_axis(s(SPHERE_SAMPLE, e), **options)
+    return (s(m.crust.vertices, -e), m.crust.indices, m.labels, m.confidence,
+            s(m.inner_balls.centers, -e), s(m.inner_balls.radii, -e), m.power_shape.triangles,
+            s(m.dual_shape.points, -e), m.dual_shape.triangles, m.dual_shape.tetrahedra)
+
+
+# the pipeline of a sample scaled by 2**e -> its lengths divided back, and its combinatorics
+MEDIAL: dict[str, Callable[[int], tuple[Any, ...]]] = {
+    "power_crust": _crust,
+    "power_crust sampling_ratio": lambda e: _crust(e, sampling_ratio=0.4),
+    "power_crust normals": lambda e: _crust(e, normals=SPHERE_NORMALS),
+    "power_crust mesh": lambda e: _crust(e, mesh=(s(V * 1.0005, e), F)),
+    "label_poles": lambda e: (lambda lab: (lab.labels, lab.confidence, lab.n_unlabeled))(
+        sq.label_poles(s(SPHERE_SAMPLE, e))),
+    "polar_balls normals": lambda e: (lambda b: (b.labels, b.confidence))(
+        sq.polar_balls(s(SPHERE_SAMPLE, e), normals=SPHERE_NORMALS)),
+    "medial_axis": _medial_axis,
+    "medial_axis sampling_ratio": lambda e: _medial_axis(e, sampling_ratio=0.4),
+}
+
+
+@pytest.mark.parametrize("e", [BIG, SMALL, 300, -300, 1000, -1000])
+@pytest.mark.parametrize("query", sorted(MEDIAL))
+def test_medial_axis_pipeline_scales_back_exactly(query: str, e: int) -> None:
+    # the poles' radii of samples beyond 2**512 square beyond float64 (once refused), those
+    # of 2**-500 samples below it; computed near 1, the answers are the same at any scale
+    for got, want in zip(MEDIAL[query](e), MEDIAL[query](0), strict=True):
+        same(got, want)
+
+
 @pytest.mark.parametrize("per_component", [False, True])
 @pytest.mark.parametrize("e", [200, -150])
 def test_mass_properties_scale_back_exactly(e: int, per_component: bool) -> None:
