@@ -34,6 +34,23 @@ V3 perpendicular(const V3& u) {
   return detail::scale(p, 1 / norm(p));
 }
 
+/// The unit vector from a circle's centre (axis `u`, unit) towards the
+/// circle point nearest to a point at offset w from that centre. On the axis
+/// every circle point is equally near: then, and when w's part across the axis
+/// is rounding noise (w nearly along the axis, so w - (w.u)u has lost all its
+/// digits and points anywhere, off the circle's plane), any unit vector across
+/// the axis is as good; the result is across the axis to rounding, so the
+/// point it gives is on the circle.
+V3 radial(const V3& w, const V3& u) {
+  const V3 across = detail::sub(w, detail::scale(u, detail::dot(w, u)));
+  const double len = norm(across);
+  if (!(len >= std::numeric_limits<double>::min())) return perpendicular(u);  // 1 / len: inf
+  V3 dir = detail::scale(across, 1 / len);
+  dir = detail::sub(dir, detail::scale(u, detail::dot(dir, u)));  // drop the noise along u
+  const double dl = norm(dir);
+  return dl > 0.5 ? detail::scale(dir, 1 / dl) : perpendicular(u);
+}
+
 /// The union's balls, a tree over them, their power-cell neighbours and the
 /// tolerance on power differences. The union's boundary is the union over the
 /// balls of sphere i inside power cell i (a point of sphere i is on the
@@ -53,11 +70,13 @@ struct Union {
   detail::BallTree tree;
   detail::BallNeighbours nb;
   double tol;
+  std::size_t kept = 0;  // the balls with a power cell
 
   Union(const PointsView& c, const double* r)
       : centers(c), radii(r), tree(c, r), nb(detail::ball_neighbours(c, r, 0)) {
     double scale = 0;
     for (index_t i = 0; i < c.n; ++i) {
+      kept += nb.keep[i] ? 1 : 0;
       scale = std::max(scale, r[i]);
       for (int d = 0; d < 3; ++d) scale = std::max(scale, std::abs(c.row(i)[d]));
     }
@@ -114,8 +133,12 @@ struct Union {
       std::sort(near.begin(), near.end(),
                 [](const auto& p, const auto& q) { return p.second < q.second; });
       // Candidates beyond reach are not trusted (a nearer point may be on a
-      // sphere not in `near`): start the bound there.
-      double best = std::nextafter(reach, std::numeric_limits<double>::infinity());
+      // sphere not in `near`): start the bound there, unless every ball is in
+      // `near` (the nearest boundary point can be beyond any multiple of the
+      // depth: the centre of a thin lens whose crease circle is covered).
+      const bool every_ball = near.size() == kept;
+      const double inf = std::numeric_limits<double>::infinity();
+      double best = every_ball ? inf : std::nextafter(reach, inf);
       bool found = false;
       circles.clear();
       for (const auto& [i, g] : near) {
@@ -123,7 +146,10 @@ struct Union {
         const V3 c = row(centers, i);
         const V3 v = detail::sub(x, c);
         const double len = norm(v);
-        const V3 u = len > 0 ? detail::scale(v, 1 / len) : V3{1, 0, 0};
+        // x = c: every point of sphere i is r_i away (1 / len would be inf for a
+        // subnormal len; then any direction is within len of the nearest)
+        const V3 u = len >= std::numeric_limits<double>::min() ? detail::scale(v, 1 / len)
+                                                                : V3{1, 0, 0};
         if (on_boundary(detail::add(c, detail::scale(u, radii[i])), i)) {
           best = g;
           found = true;
@@ -135,11 +161,7 @@ struct Union {
           V3 m, axis;
           double rho;
           if (!circle(i, j, m, axis, rho)) continue;
-          V3 w = detail::sub(x, m);
-          w = detail::sub(w, detail::scale(axis, detail::dot(w, axis)));
-          const double wl = norm(w);
-          const V3 dir = wl > 0 ? detail::scale(w, 1 / wl) : perpendicular(axis);
-          const V3 p = detail::add(m, detail::scale(dir, rho));
+          const V3 p = detail::add(m, detail::scale(radial(detail::sub(x, m), axis), rho));
           circles.push_back({norm(detail::sub(p, x)), i, j, p});
         }
       }
@@ -195,7 +217,7 @@ struct Union {
         }
       }
       if (found) return best;
-      if (near.size() == static_cast<std::size_t>(centers.n) || !std::isfinite(reach))
+      if (every_ball || !std::isfinite(reach))
         return depth;  // unreachable in exact arithmetic: the deepest ball's depth
       reach *= 2;
     }

@@ -1,12 +1,13 @@
 """union_distance and union_boundary_distance: closed forms (one and two balls),
-brute force (dense boundary samples, all pairs), a Lipschitz invariant."""
+brute force (dense boundary samples, all pairs), a Lipschitz invariant, and the
+ties (queries at centres, on lines of centres, on circles' axes)."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 import shapequery as sq
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.spatial import cKDTree
 from oracles import inner_polar_balls
@@ -84,6 +85,64 @@ def test_one_lipschitz(seed):
     y = x + rng.normal(size=(50, 3)) * 0.05
     dx, dy = sq.union_distance(c, r, x), sq.union_distance(c, r, y)
     assert np.all(np.abs(dx - dy) <= np.linalg.norm(x - y, axis=1) + 1e-12)
+
+
+def test_two_equal_balls_at_their_centres_and_midpoint():
+    # Balls of radius 1 whose centres are d apart, on an axis that is not a
+    # coordinate axis: from either centre every point of the boundary is 1 away
+    # (the union's boundary is parts of the two spheres); from the midpoint the
+    # nearest is the crease circle, sqrt(1 - d^2 / 4) away.
+    c = np.array([[0.0, 0.0, 0.0], [0.8, 0.3, 0.1]])
+    d = np.linalg.norm(c[1])
+    x = np.vstack([c, c.mean(0), [[1e-310, 0, 0]]])  # the last a subnormal step off c[0]
+    got = sq.union_distance(c, [1.0, 1.0], x)
+    assert got == pytest.approx([-1, -1, -np.sqrt(1 - d * d / 4), -1], abs=1e-12)
+
+
+def test_at_every_centre_at_least_its_radius_deep():
+    # The ball is inside the union, so from its centre the boundary is at least
+    # its radius away; the issue's case gave -0.3248 where -r = -0.5894.
+    rng = np.random.default_rng(3)
+    c = rng.random((7, 3))
+    r = rng.random(7) * 0.4 + 0.2
+    d = sq.union_distance(c, r, c)
+    assert np.all(d <= -r + 1e-12)
+    sampled = cKDTree(boundary_samples(c, r, 60000, 3)).query(c)[0]
+    assert np.all(-d <= sampled + 1e-9) and np.all(sampled + d < 0.01)
+
+
+def tie_queries(c: np.ndarray, r: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+    """Points where the nearest point of a sphere or a circle is not unique, or
+    nearly so: the centres, points on the lines of two centres (their midpoints
+    among them), the centres of the circles where two spheres cross and points
+    on those circles' axes."""
+    i, j = np.triu_indices(len(c), 1)
+    t = rng.uniform(-0.5, 1.5, len(i))
+    dist = np.linalg.norm(c[j] - c[i], axis=1)
+    # the circle's centre: along = (d^2 + ri^2 - rj^2) / 2d from c_i
+    along = (dist**2 + r[i] ** 2 - r[j] ** 2) / (2 * dist) / dist
+    lines = [c[i] + (c[j] - c[i]) * s[:, None] for s in (np.full(len(i), 0.5), t, along)]
+    return np.vstack([c, *lines])
+
+
+@settings(max_examples=25)
+@given(st.integers(0, 2**32 - 1))
+def test_ties_against_dense_boundary_samples(seed):
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(2, 7))
+    c = rng.random((n, 3))
+    r = rng.uniform(0.3, 0.5, n)
+    x = tie_queries(c, r, rng)
+    d = sq.union_distance(c, r, x)
+    assert np.all(d[:n] <= -r + 1e-12)
+    sampled = cKDTree(boundary_samples(c, r, 30000, seed)).query(x)[0]
+    inside = d < 0
+    # the union's boundary holds the samples, so it is no farther than they are,
+    # and they cover it to within ~0.01 (their spacing)
+    assert np.all(np.abs(d) <= sampled + 1e-9)
+    assert np.all(sampled[inside] + d[inside] < 0.02)
+    brute = (np.linalg.norm(x[:, None] - c[None], axis=2) - r).min(1)
+    assert d[~inside] == pytest.approx(brute[~inside], abs=1e-12)
 
 
 def test_no_balls_and_no_points():
