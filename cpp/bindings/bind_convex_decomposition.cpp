@@ -10,6 +10,8 @@ void bind_convex_decomposition(py::module_& m) {
          const CArray<std::int64_t>& indices) {
         Snapshot snapshot;
         const MeshView mesh = as_mesh_view(snapshot, vertices, offsets, indices);
+        // Nef polyhedra: a 72-face torus takes seconds, so every call can be interrupted
+        expect_work(small_call_rows);
         return without_gil([&] { return convex_decomposition(mesh); });
       },
       SHAPEQUERY_MESH_ARGS);

@@ -1,3 +1,5 @@
+#include <algorithm>
+
 #include "common.hpp"
 #include "shapequery/oriented_bounding_box.hpp"
 
@@ -14,6 +16,10 @@ void bind_oriented_bounding_box(py::module_& m) {
       [](const CArray<double>& points, BoxMethod method) {
         Snapshot snapshot;
         const PointsView view = as_points_view(snapshot, points, "points");
+        // the exact box solves pairs of hull edges, O(n^2) work: 64 points on a sphere
+        // take 25 ms, 1,000 half a second, so from 64 points on the call is interruptible
+        if (method == BoxMethod::exact)
+          expect_work(std::min<index_t>(view.n, small_call_rows) * view.n);
         return without_gil([&] { return oriented_bounding_box(view, {method}); });
       },
       py::arg("points").noconvert(), py::arg("method"));

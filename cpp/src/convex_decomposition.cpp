@@ -5,7 +5,6 @@
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/convex_decomposition_3.h>
 #include <CGAL/convex_hull_3.h>
 
 #include <boost/iterator/function_output_iterator.hpp>
@@ -15,7 +14,9 @@
 #include <utility>
 #include <vector>
 
+#include "detail/cancel.hpp"
 #include "detail/checks.hpp"
+#include "detail/convex_decomposition_3.hpp"
 #include "detail/disjoint_sets.hpp"
 #include "detail/geometry.hpp"
 #include "detail/kernel.hpp"
@@ -264,16 +265,20 @@ ConvexDecomposition convex_decomposition(const MeshView& mesh) {
   // by symmetric difference: for disjoint embedded shells that is the solid
   // (a shell inside another bounds a cavity), which the volume check below
   // compares with what the orientations say.
+  // Nef polyhedra take seconds on a few dozen faces: every step polls for Ctrl-C.
+  const detail::CancelPoll cancel;
+  const auto poll = [&] { cancel.poll(); };
   const std::vector<std::vector<index_t>> components = component_triangles(t);
   double enclosed = 0;
   Nef nef;
   for (const std::vector<index_t>& component : components) {
+    poll();
     enclosed += signed_volume(t, component);
     Nef shell = filled_shell(t, component);
     nef = components.size() == 1 ? std::move(shell) : nef ^ shell;
   }
   enclosed = std::abs(enclosed);  // an inward mesh is turned
-  CGAL::convex_decomposition_3(nef);
+  detail::convex_decomposition_3(nef, poll);
 
   // Walls raised from edges that are reflex by a rounding error (faces of a rotated
   // mesh that were coplanar) cut slivers a rounding error thick: dropped.
@@ -285,6 +290,7 @@ ConvexDecomposition convex_decomposition(const MeshView& mesh) {
   std::vector<Epeck::Point_3> points;
   for (auto c = ++nef.volumes_begin(); c != nef.volumes_end(); ++c) {  // the first is outside
     if (!c->mark()) continue;  // a cavity
+    poll();
     CGAL::Polyhedron_3<Epeck> shell;
     nef.convert_inner_shell_to_polyhedron(c->shells_begin(), shell);
     points.assign(shell.points_begin(), shell.points_end());

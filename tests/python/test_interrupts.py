@@ -69,7 +69,7 @@ import resource
 peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
 print(json.dumps(dict(outcome=outcome, latency=latency, threads_before=threads_before,
                       threads_after=threads_after, rss_before=rss_before, rss_after=rss_after,
-                      peak=peak, busy=busy)))
+                      peak=peak, busy=busy, full=globals().get("FULL"))))
 """
 
 # name -> setup: inputs and run(size), with SMALL and BIG sizes. BIG takes tens of seconds
@@ -137,6 +137,25 @@ def run(n): sq.oriented_bounding_box(points[:n], method="exact")
 SMALL, BIG = 100, 40_000
 SIGNAL_AFTER = 3.0
 """,
+    "oriented_bounding_box_exact_small": """
+# under 4,096 rows, where a call once ran on the calling thread, out of Ctrl-C's reach:
+# 3,000 points take about a second (FULL: uninterrupted, measured here); a call that
+# runs on ignores the signal until it returns, FULL - SIGNAL_AFTER after it
+points = sphere(3000, noise=0)
+def run(n): sq.oriented_bounding_box(points[:n], method="exact")
+SMALL, BIG = 100, 3000
+start = time.perf_counter()
+run(BIG)
+FULL = time.perf_counter() - start
+SIGNAL_AFTER = 0.1
+""",
+    "convex_decomposition": """
+# CGAL's Nef polyhedra: 72 faces, 10 to 30 s (a wall per reflex edge); a convex warm-up
+meshes = {"small": sq.primitives.icosphere(1),
+          "big": sq.primitives.torus(major_segments=12, minor_segments=6)}
+def run(name): sq.convex_decomposition(meshes[name])
+SMALL, BIG = "small", "big"
+""",
     "medial_axis": """
 points = sphere(1_000_000)
 def run(n): sq.medial_axis(points[:n])
@@ -163,6 +182,8 @@ def test_sigint_stops_the_call(name: str) -> None:
           f"{r['busy']:.3f} CPU s in the 0.5 s after")
     assert r["outcome"] == "interrupted", f"the call returned after {r['latency']:.1f} s"
     assert r["latency"] < LATENCY_LIMIT
+    if r["full"] is not None:  # well before the call would have returned
+        assert r["latency"] < r["full"] / 2, f"the whole call takes {r['full']:.2f} s"
     # no worker still computing: the process is idle afterwards
     assert r["busy"] < 0.1
     # no thread left but TBB's pool (one per core beside the caller's, started lazily and
