@@ -348,7 +348,7 @@ bool has_even_edges(const MeshView& mesh) {
   std::vector<std::uint64_t> prints(static_cast<std::size_t>(workers), 0);
   parallel_for(mesh.n_faces, workers, [&](int w, index_t begin, index_t end) {
     std::uint64_t print = 0;
-    visit_faces(mesh, begin, end, [&](index_t, index_t, const index_t* face, auto size) {
+    visit_face_indices(mesh, begin, end, [&](index_t, index_t, const index_t* face, auto size) {
       const index_t k = size;
       for (index_t i = 0; i < k; ++i) print ^= undirected(face[i], face[i + 1 < k ? i + 1 : 0]);
     });

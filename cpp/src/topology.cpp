@@ -23,7 +23,7 @@ Topology topology(const MeshView& mesh) {
   // Vertex-connected components: unite the vertices of every face, on all cores.
   detail::ConcurrentDisjointSets vertex_sets(n);
   detail::parallel_for(m, detail::worker_count(m), [&](int, index_t begin, index_t end) {
-    detail::visit_faces(mesh, begin, end, [&](index_t, index_t, const index_t* face, auto size) {
+    detail::visit_face_indices(mesh, begin, end, [&](index_t, index_t, const index_t* face, auto size) {
       const index_t k = size;
       for (index_t i = 1; i < k; ++i) vertex_sets.unite(face[0], face[i]);
     });

@@ -51,12 +51,17 @@ constexpr bool is_triangle_size = std::is_same_v<std::decay_t<K>, TriangleSize>;
 /// every vertex index on the way (throwing InvalidInput for the first bad
 /// face), so queries need only check_mesh_layout up front, and fetches the
 /// vertices of faces a few steps ahead (see prefetch_face_rows).
-template <class Fn>
-void visit_faces(const MeshView& mesh, index_t begin, index_t end, Fn&& fn) {
+///
+/// visit_faces_fetching is the same with the rows fetched ahead named: `width`
+/// values a vertex from `rows`, or none (nullptr) for a pass that reads the
+/// indices alone. Fetching rows a pass never reads costs it DRAM bandwidth.
+template <class T, class Fn>
+void visit_faces_fetching(const MeshView& mesh, index_t begin, index_t end, const T* rows,
+                          int width, Fn&& fn) {
   const auto n = static_cast<std::uint64_t>(mesh.n_vertices);
   if (mesh.is_triangle_mesh()) {
     for (index_t f = begin; f < end; ++f) {
-      prefetch_face_rows(mesh, f + prefetch_distance, mesh.vertices, 3);
+      if (rows) prefetch_face_rows(mesh, f + prefetch_distance, rows, width);
       const index_t* face = mesh.indices + 3 * f;
       if ((static_cast<std::uint64_t>(face[0]) >= n) | (static_cast<std::uint64_t>(face[1]) >= n) |
           (static_cast<std::uint64_t>(face[2]) >= n))
@@ -65,7 +70,7 @@ void visit_faces(const MeshView& mesh, index_t begin, index_t end, Fn&& fn) {
     }
   } else {
     for (index_t f = begin; f < end; ++f) {
-      prefetch_face_rows(mesh, f + prefetch_distance, mesh.vertices, 3);
+      if (rows) prefetch_face_rows(mesh, f + prefetch_distance, rows, width);
       const index_t first = mesh.offsets[f];
       const index_t k = mesh.offsets[f + 1] - first;
       const index_t* face = mesh.indices + first;
@@ -75,6 +80,18 @@ void visit_faces(const MeshView& mesh, index_t begin, index_t end, Fn&& fn) {
       fn(f, first, face, k);
     }
   }
+}
+
+template <class Fn>
+void visit_faces(const MeshView& mesh, index_t begin, index_t end, Fn&& fn) {
+  visit_faces_fetching(mesh, begin, end, mesh.vertices, 3, std::forward<Fn>(fn));
+}
+
+/// visit_faces for a pass that reads the indices alone: nothing fetched ahead.
+template <class Fn>
+void visit_face_indices(const MeshView& mesh, index_t begin, index_t end, Fn&& fn) {
+  visit_faces_fetching(mesh, begin, end, static_cast<const double*>(nullptr), 0,
+                       std::forward<Fn>(fn));
 }
 
 template <class Fn>

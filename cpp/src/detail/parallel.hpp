@@ -198,20 +198,21 @@ class CountingSort {
   std::vector<Count> starts_;
 };
 
-/// Hints the cache to fetch the rows (`width` doubles each) of `rows` that the
+/// Hints the cache to fetch the rows (`width` values each) of `rows` that the
 /// corners of `face` index: mesh faces gather their corners from all over the
 /// vertex array, and keeping several fetches in flight hides most of that
 /// latency. Scatter kernels call it for their accumulators too.
-inline void prefetch_face_rows(const MeshView& mesh, index_t face, const double* rows, int width) {
+template <class T>
+void prefetch_face_rows(const MeshView& mesh, index_t face, const T* rows, int width) {
 #if defined(__GNUC__) || defined(__clang__)
   if (face < mesh.n_faces) {
     const index_t* idx = mesh.indices + mesh.face_begin(face);
     const index_t k = mesh.face_size(face);
     // A row may straddle two cache lines (3 doubles at 24-byte strides): fetch both ends.
     for (index_t i = 0; i < k && i < 4; ++i) {
-      const double* row = rows + width * idx[i];
+      const T* row = rows + width * idx[i];
       __builtin_prefetch(row);
-      __builtin_prefetch(row + width - 1);
+      if (width * sizeof(T) > 8) __builtin_prefetch(row + width - 1);
     }
   }
 #else

@@ -35,7 +35,9 @@ VertexCorners<S> group_corners(const MeshView& mesh, bool with_faces) {
   CountingSort<index_t> by_vertex(
       mesh.n_faces, worker_count(mesh.n_faces), mesh.n_vertices,
       [&](int, index_t begin, index_t end, index_t* count) {
-        visit_faces(mesh, begin, end, [&](index_t, index_t, const index_t* face, auto size) {
+        // The passes read no positions: fetch ahead the counts and slots they update.
+        visit_faces_fetching(mesh, begin, end, count, 1,
+                             [&](index_t, index_t, const index_t* face, auto size) {
           const index_t k = size;
           for (index_t i = 0; i < k; ++i) ++count[face[i]];
         });
@@ -48,7 +50,8 @@ VertexCorners<S> group_corners(const MeshView& mesh, bool with_faces) {
   index_t* faces_out = grouped.faces.get();
   using T = decltype(S::prev);
   by_vertex.place([&](int, index_t begin, index_t end, index_t* slot) {
-    visit_faces(mesh, begin, end, [&](index_t f, index_t, const index_t* face, auto size) {
+    visit_faces_fetching(mesh, begin, end, slot, 1,
+                         [&](index_t f, index_t, const index_t* face, auto size) {
       const index_t k = size;
       for (index_t i = 0; i < k; ++i) {
         S& to = out[slot[face[i]]++];
