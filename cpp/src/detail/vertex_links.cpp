@@ -16,8 +16,9 @@ namespace {
 // The corners of every vertex, grouped by a parallel counting sort, each as
 // the previous and next vertex of its face (and the face, when asked): the
 // per-vertex pass then reads its corners contiguously instead of chasing
-// faces all over the index array. Vertex ids are stored as T: 32 bits when
-// they fit, which halves the traffic of the two passes that dominate.
+// faces all over the index array. Vertex ids and the counting sort's counts
+// are stored as T: 32 bits when they fit, which halves the traffic of the
+// passes that dominate (the counts are incremented and read at random).
 template <class T>
 struct Slot {  // a corner as its vertex sees it
   T prev, next;
@@ -25,16 +26,17 @@ struct Slot {  // a corner as its vertex sees it
 
 template <class S>
 struct VertexCorners {
-  std::vector<index_t> first;         // n_vertices + 1
+  std::vector<decltype(S::prev)> first;  // n_vertices + 1
   ScratchArray<S> slots;              // every slot is written
   ScratchArray<index_t> faces;        // the corner's face; only with faces
 };
 
 template <class S>
 VertexCorners<S> group_corners(const MeshView& mesh, bool with_faces) {
-  CountingSort<index_t> by_vertex(
+  using T = decltype(S::prev);
+  CountingSort<T> by_vertex(
       mesh.n_faces, worker_count(mesh.n_faces), mesh.n_vertices,
-      [&](int, index_t begin, index_t end, index_t* count) {
+      [&](int, index_t begin, index_t end, T* count) {
         // The passes read no positions: fetch ahead the counts and slots they update.
         visit_faces_fetching(mesh, begin, end, count, 1,
                              [&](index_t, index_t, const index_t* face, auto size) {
@@ -48,8 +50,7 @@ VertexCorners<S> group_corners(const MeshView& mesh, bool with_faces) {
   if (with_faces) grouped.faces = ScratchArray<index_t>(n_corners, /*zeroed=*/false);
   S* out = grouped.slots.get();
   index_t* faces_out = grouped.faces.get();
-  using T = decltype(S::prev);
-  by_vertex.place([&](int, index_t begin, index_t end, index_t* slot) {
+  by_vertex.place([&](int, index_t begin, index_t end, T* slot) {
     visit_faces_fetching(mesh, begin, end, slot, 1,
                          [&](index_t f, index_t, const index_t* face, auto size) {
       const index_t k = size;
@@ -286,7 +287,8 @@ VertexLinks links_of(const MeshView& mesh, const VertexLinksOptions& options) {
 }  // namespace
 
 VertexLinks vertex_links(const MeshView& mesh, const VertexLinksOptions& options) {
-  const bool narrow = mesh.n_vertices <= std::numeric_limits<std::uint32_t>::max();
+  const auto narrow_max = static_cast<index_t>(std::numeric_limits<std::uint32_t>::max());
+  const bool narrow = mesh.n_vertices <= narrow_max && mesh.n_corners() <= narrow_max;
   return narrow ? links_of<Slot<std::uint32_t>>(mesh, options)
                 : links_of<Slot<index_t>>(mesh, options);
 }
