@@ -59,7 +59,8 @@ from ._validate import integer, progress_stream, real
 
 __all__ = [
     "DEFAULT_QUERIES", "QUERIES", "Progress", "TableWriter", "batch", "batch_rows", "columns",
-    "find_mesh_files", "local_cluster", "process_file", "read_table", "to_dataframe",
+    "find_mesh_files", "local_cluster", "process_file", "process_files", "read_table",
+    "to_dataframe",
 ]  # fmt: skip
 
 Query = Literal[
@@ -187,20 +188,33 @@ def find_mesh_files(inputs: str | os.PathLike[str] | Iterable[str | os.PathLike[
 # --------------------------------------------------------------------------- one file
 
 
-class _File:
-    """One loaded mesh, the options of its queries, and its hull (computed once: both
-    ``convex_hull`` and ``oriented_bounding_box`` use it)."""
+#: The queries that compute the convex hull; the minimal ball then takes its vertices.
+_HULL_QUERIES = frozenset({"convex_hull", "oriented_bounding_box"})
 
-    def __init__(self, mesh: Any, obb_method: str) -> None:
+
+class _File:
+    """One loaded mesh, the options of its queries, and its hull (computed once:
+    ``convex_hull``, ``oriented_bounding_box`` and, with either, the minimal ball use it)."""
+
+    def __init__(self, mesh: Any, obb_method: str, queries: Iterable[str] = ()) -> None:
         self.mesh, self.obb_method = mesh, obb_method
+        self.hull_wanted = not _HULL_QUERIES.isdisjoint(queries)
         self._hull: Any = None
+        self._hull_error: Exception | None = None
 
     @property
     def hull(self) -> Any:
+        """The hull; its exception again for each query that asks (raised once)."""
+        if self._hull_error is not None:
+            raise self._hull_error
         if self._hull is None:
             from .hull import convex_hull
 
-            self._hull = convex_hull(self.mesh)
+            try:
+                self._hull = convex_hull(self.mesh)
+            except Exception as exc:
+                self._hull_error = exc
+                raise
         return self._hull
 
 
@@ -231,8 +245,17 @@ def _convex_hull(f: _File) -> list[Any]:
 
 def _minimal_enclosing_ball(f: _File) -> list[Any]:
     from .bounds import minimal_enclosing_ball
+    from ._errors import ShapeQueryError
 
-    b = minimal_enclosing_ball(f.mesh)
+    points = f.mesh
+    if f.hull_wanted:
+        # every point of the smallest ball's boundary is a hull vertex: the same
+        # ball from a fraction of the points (a flat mesh has no hull: all of them)
+        try:
+            points = f.hull.mesh.vertices
+        except ShapeQueryError:
+            pass
+    b = minimal_enclosing_ball(points)
     return [*b.center.tolist(), b.radius]
 
 
@@ -317,7 +340,7 @@ def process_file(path: str, queries: tuple[str, ...], obb_method: str = "fast") 
         return row
     row.update(n_vertices=mesh.n_vertices, n_faces=mesh.n_faces)
     failures = []
-    file = _File(mesh, obb_method)
+    file = _File(mesh, obb_method, queries)
     for query in queries:
         try:
             values = _COMPUTE[query](file)
@@ -393,6 +416,38 @@ def _check_obb_method(obb_method: str) -> None:
     choice(obb_method, "obb_method", _BOX)
 
 
+def process_files(paths: list[str], queries: tuple[str, ...],
+                  obb_method: str = "fast") -> list[dict[str, Any]]:
+    """The rows of several files, one task's work (see :func:`process_file`)."""
+    return [process_file(path, queries, obb_method) for path in paths]
+
+
+#: A task holds consecutive files up to this many bytes in all (a file larger holds a
+#: task alone): each task costs the worker, the scheduler and the client about 8 ms of
+#: CPU (measured on 500 empty tasks), a tenth of a small file's work.
+TASK_BYTES = 4_000_000
+#: ... and up to this many files, and at most 1/TASKS_PER_WORKER of the files per
+#: worker, so that every worker gets tasks to the end of a small collection.
+TASK_FILES = 64
+TASKS_PER_WORKER = 16
+
+
+def _groups(paths: list[str], workers: int) -> Iterator[list[str]]:
+    """Consecutive runs of ``paths``, each one task: see TASK_BYTES."""
+    most = max(1, min(TASK_FILES, len(paths) // (TASKS_PER_WORKER * max(workers, 1))))
+    group: list[str] = []
+    size = 0
+    for path in paths:
+        bytes_ = _file_size(path) or 0
+        if group and (len(group) >= most or size + bytes_ > TASK_BYTES):
+            yield group
+            group, size = [], 0
+        group.append(path)
+        size += bytes_
+    if group:
+        yield group
+
+
 def batch_rows(
     paths: Iterable[str],
     client: Any,
@@ -402,43 +457,56 @@ def batch_rows(
 ) -> Iterator[dict[str, Any]]:
     """The rows of ``paths`` (absolute file paths) as their tasks finish on ``client``.
 
-    Every path gives exactly one row. Each file is one task with ``retries=1``; a task
-    that still fails (its worker died again: ``KilledWorker``) gives a row with the
-    exception as ``error``. A finished task's result is released once yielded, so a
-    worker dying later does not compute it again; one lost before it was yielded is.
+    Every path gives exactly one row. Files go to the workers in tasks of several
+    consecutive small files (see TASK_BYTES). A task of one file has ``retries=1``;
+    one that still fails (its worker died again: ``KilledWorker``) gives a row with
+    the exception as ``error``. A task of several files that fails (its worker died)
+    is not retried as a whole: each of its files becomes a task of its own, so that
+    a file that kills its worker fails alone. A finished task's result is released
+    once yielded, so a worker dying later does not compute it again; one lost
+    before it was yielded is.
     """
     from distributed import as_completed
 
     names = _query_names(queries)
     _check_obb_method(obb_method)
-    pending = iter(list(dict.fromkeys(os.fspath(p) for p in paths)))
-    path_of: dict[str, str] = {}
+    unique = list(dict.fromkeys(os.fspath(p) for p in paths))
+    workers = sum(client.nthreads().values()) if unique else 0
+    pending = _groups(unique, workers)
+    singles: list[list[str]] = []  # the files of failed groups, one task each
+    group_of: dict[str, list[str]] = {}
 
     def submit() -> Any | None:
-        path = next(pending, None)
-        if path is None:
+        group = singles.pop() if singles else next(pending, None)
+        if group is None:
             return None
-        future = client.submit(process_file, path, names, obb_method, retries=1, pure=False)
-        path_of[future.key] = path
+        future = client.submit(process_files, group, names, obb_method,
+                               retries=1 if len(group) == 1 else 0, pure=False)
+        group_of[future.key] = group
         return future
 
     first = [f for f in (submit() for _ in range(IN_FLIGHT)) if f is not None]
     done = as_completed(first, loop=client.loop)
     del first
     for future in done:
-        path = path_of.pop(future.key)
+        group = group_of.pop(future.key)
         try:
             # a result lost with its worker after the task finished is computed again
             # (result() waits for it); a task that failed twice raises KilledWorker
-            row = future.result()
+            rows = future.result()
         except Exception as exc:
-            row = _empty_row(path, names, _describe(exc))
+            if len(group) > 1:
+                singles.extend([path] for path in reversed(group))
+                rows = []
+            else:
+                rows = [_empty_row(group[0], names, _describe(exc))]
         future.release()
         del future
-        following = submit()
-        if following is not None:
-            done.add(following)
-        yield row
+        for _ in range(len(group) if not rows else 1):  # keep IN_FLIGHT tasks in flight
+            following = submit()
+            if following is not None:
+                done.add(following)
+        yield from rows
 
 
 def batch(

@@ -292,6 +292,78 @@ def test_a_killed_worker_loses_and_doubles_no_row(tmp_path, mesh_folder, client)
     assert killed not in client.run(os.getpid).values()  # a new process took its place
 
 
+def test_files_go_to_tasks_in_runs_of_consecutive_small_files(tmp_path, monkeypatch):
+    """Oracle, by brute force over the sizes: the runs concatenate to the input; each
+    holds one file or stays within the bytes and the files allowed; each is maximal
+    (the next file would break a bound); a collection smaller than TASKS_PER_WORKER
+    tasks a worker gets a file a task."""
+    batch_module = sys.modules["shapequery.batch"]
+    monkeypatch.setattr(batch_module, "TASK_BYTES", 1000)
+    rng = np.random.default_rng(0)
+    paths = []
+    for i, size in enumerate(rng.choice([0, 10, 300, 999, 1000, 2500], size=120)):
+        paths.append(str(tmp_path / f"f{i:03d}.ply"))
+        Path(paths[-1]).write_bytes(b"x" * int(size))
+    for workers in (1, 2, 3):
+        most = max(1, min(batch_module.TASK_FILES,
+                          len(paths) // (batch_module.TASKS_PER_WORKER * workers)))
+        runs = list(batch_module._groups(paths, workers))
+        assert [p for run in runs for p in run] == paths
+        sizes = [[os.path.getsize(p) for p in run] for run in runs]
+        for i, run in enumerate(sizes):
+            assert len(run) == 1 or (len(run) <= most and sum(run) <= 1000)
+            if i + 1 < len(sizes):
+                assert len(run) == most or sum(run) + sizes[i + 1][0] > 1000
+    assert [len(r) for r in batch_module._groups(paths[:31], 2)] == [1] * 31
+
+
+def test_tasks_of_several_files_equal_serial_answers_and_survive_a_killed_worker(
+        tmp_path, collection, mesh_names, bad_files, client, monkeypatch):
+    """Tasks of up to 4 files; each worker that runs the first task seen running is
+    killed, twice: that task fails (KilledWorker) and its files run again, each as a
+    task of its own. Every file gives exactly one row, the good ones the serial
+    answers, the bad ones the errors load raises."""
+    batch_module = sys.modules["shapequery.batch"]
+    monkeypatch.setattr(batch_module, "TASKS_PER_WORKER", 1)
+    monkeypatch.setattr(batch_module, "TASK_FILES", 4)
+    paths = find_mesh_files(collection)
+    assert all(len(g) > 1 for g in batch_module._groups(paths, 2))
+    killed: list[int] = []
+    stop = threading.Event()
+
+    def kill_whoever_runs_the_first_task() -> None:
+        target = None
+        while not stop.is_set() and len(killed) < 2:
+            for worker, keys in client.processing().items():
+                if target is None and keys:
+                    target = keys[0]
+                pid = worker_pid(client, worker) if target in keys else None
+                if pid is not None and pid not in killed:
+                    os.kill(pid, signal.SIGKILL)
+                    killed.append(pid)
+            time.sleep(0.005)
+
+    killer = threading.Thread(target=kill_whoever_runs_the_first_task, daemon=True)
+    killer.start()
+    queries = [q for q in QUERIES if q != "medial_axis"]
+    try:
+        rows = list(batch_rows(paths, client, queries=queries))
+    finally:
+        stop.set()
+        killer.join()
+    assert len(killed) == 2
+    assert sorted(r["path"] for r in rows) == sorted(paths)  # none lost, none doubled
+    by_name = {Path(r["path"]).name: r for r in rows}
+    for name in mesh_names:
+        mesh = conftest.load_data_mesh(name).mesh()
+        assert_row_matches(by_name[Path(name).name], mesh, serial_values(mesh))
+    for path in bad_files.values():
+        with pytest.raises(Exception) as serial:
+            sq.load(collection / "bad" / path.name)
+        assert by_name[path.name]["error"] == f"{type(serial.value).__name__}: {serial.value}"
+    client.wait_for_workers(2, timeout=60)
+
+
 def test_a_file_whose_worker_dies_twice_is_a_failed_row(tmp_path, mesh_folder, client):
     """Each worker that starts the file is killed: the file runs on a second worker
     (retried once), then its row carries KilledWorker; the run does not stop."""
