@@ -143,47 +143,96 @@ Frame rotate(const Frame& f, const Vec3& w, double c, double s) {
 
 // The points less pts[0], one array per coordinate: the differences box_volume
 // takes, the same doubles, computed once for the thousands of frames a
-// refinement measures, in a layout the compiler vectorises.
+// refinement measures, in a layout the compiler vectorises. Padded with copies
+// of the first point to whole lanes, so that every point goes through the same
+// vector code (a scalar tail could contract to FMA otherwise under -march=native).
 class CentredPoints {
  public:
+  static constexpr std::size_t lanes = 4;
+
   explicit CentredPoints(const std::vector<Vec3>& pts) {
     const Vec3 o = pts.empty() ? Vec3{} : pts[0];
-    x_.reserve(pts.size()), y_.reserve(pts.size()), z_.reserve(pts.size());
-    for (const Vec3& q : pts) x_.push_back(q.x - o.x), y_.push_back(q.y - o.y), z_.push_back(q.z - o.z);
+    reserve(pts.size());
+    for (const Vec3& q : pts) push(q.x - o.x, q.y - o.y, q.z - o.z);
+    pad();
   }
+
   // box_volume(pts, f), bit for bit: the same products and sums per point, and
-  // the minimum and maximum do not depend on the order they are taken in.
+  // the minimum and maximum depend neither on the order they are taken in nor
+  // on repeated points.
   double box_volume(const Frame& f) const {
-    constexpr std::size_t lanes = 4;
+    double lo[3], hi[3];
+    extents(f, lo, hi);
+    return (hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]);
+  }
+
+  // The points that can be extreme along an axis of a frame whose every axis is
+  // within `reach` (a distance between unit vectors) of the same axis of `f`:
+  // moving an axis by r moves a point's coordinate by at most r |p|, so a point
+  // more than 2 r max|p| inside the extremes along f stays inside along the
+  // other frame. A slack of 1e-9 max|p| covers the rounding of the products.
+  // box_volume of such a frame is the same double on these as on all points.
+  CentredPoints near_extremes(const Frame& f, double reach) const {
+    double lo[3], hi[3];
+    extents(f, lo, hi);
+    const double margin = (2 * reach + 1e-9) * radius_;
+    CentredPoints out;
+    out.radius_ = radius_;
+    for (std::size_t i = 0; i < x_.size(); ++i)
+      for (int k = 0; k < 3; ++k) {
+        const double d = f[k].x * x_[i] + f[k].y * y_[i] + f[k].z * z_[i];
+        if (d <= lo[k] + margin || d >= hi[k] - margin) {
+          out.push(x_[i], y_[i], z_[i]);
+          break;
+        }
+      }
+    out.pad();
+    return out;
+  }
+
+  std::size_t size() const { return x_.size(); }
+
+ private:
+  CentredPoints() = default;
+
+  void reserve(std::size_t n) { x_.reserve(n + lanes), y_.reserve(n + lanes), z_.reserve(n + lanes); }
+  void push(double x, double y, double z) {
+    x_.push_back(x), y_.push_back(y), z_.push_back(z);
+    radius_ = std::max(radius_, std::sqrt(x * x + y * y + z * z) * (1 + 1e-12));
+  }
+  void pad() {
+    const double x = x_.empty() ? 0.0 : x_[0], y = y_.empty() ? 0.0 : y_[0],
+                 z = z_.empty() ? 0.0 : z_[0];
+    while (x_.size() % lanes) x_.push_back(x), y_.push_back(y), z_.push_back(z);
+  }
+  void extents(const Frame& f, double out_lo[3], double out_hi[3]) const {
     double lo[3][lanes], hi[3][lanes];
     for (int k = 0; k < 3; ++k)
       for (std::size_t l = 0; l < lanes; ++l) lo[k][l] = HUGE_VAL, hi[k][l] = -HUGE_VAL;
-    const std::size_t n = x_.size(), whole = n - n % lanes;
+    const std::size_t n = x_.size();
     const double *x = x_.data(), *y = y_.data(), *z = z_.data();
-    for (std::size_t i = 0; i < whole; i += lanes)
+    for (std::size_t i = 0; i < n; i += lanes)
       for (int k = 0; k < 3; ++k)
         for (std::size_t l = 0; l < lanes; ++l) {
           const double d = f[k].x * x[i + l] + f[k].y * y[i + l] + f[k].z * z[i + l];
           lo[k][l] = lo[k][l] < d ? lo[k][l] : d;
           hi[k][l] = hi[k][l] > d ? hi[k][l] : d;
         }
-    for (std::size_t i = whole; i < n; ++i)
-      for (int k = 0; k < 3; ++k) {
-        const double d = f[k].x * x[i] + f[k].y * y[i] + f[k].z * z[i];
-        lo[k][0] = std::min(lo[k][0], d), hi[k][0] = std::max(hi[k][0], d);
-      }
-    double extent[3];
     for (int k = 0; k < 3; ++k) {
       double a = lo[k][0], b = hi[k][0];
       for (std::size_t l = 1; l < lanes; ++l) a = std::min(a, lo[k][l]), b = std::max(b, hi[k][l]);
-      extent[k] = b - a;
+      out_lo[k] = a, out_hi[k] = b;
     }
-    return extent[0] * extent[1] * extent[2];
   }
 
- private:
   std::vector<double> x_, y_, z_;
+  double radius_ = 0;
 };
+
+// The largest distance between an axis of f and the same axis of g.
+double axis_distance(const Frame& f, const Frame& g) {
+  return std::max({norm(f[0] - g[0]), norm(f[1] - g[1]), norm(f[2] - g[2])});
+}
 
 // Pattern search over rotations about the 26 directions of {-1, 0, 1}^3 in the
 // frame's own axes (diagonal ones too: the volume has kinks where the points
@@ -192,10 +241,18 @@ class CentredPoints {
 // move gained 1e-15 of the volume, and on a needle (a tetrahedron 2.5e10 long
 // and 1 wide) the valley of the volume is so narrow that at the smallest steps
 // every move still gains ~3e-10 of it: 60,000 moves had not reached its end.
+// The trial frames of a large hull are measured on the points near the
+// extremes of a recent frame (near_extremes), the same volumes bit for bit:
+// most of the refinement's cost on hulls of 10^4 vertices was the other points.
 BoxCandidate refine(const std::vector<Vec3>& pts, BoxCandidate c) {
   constexpr int moves_per_step = 100;
+  constexpr std::size_t few_points = 256;  // below, a subset costs more than it saves
   const CancelPoll cancel;
   const CentredPoints centred(pts);
+  const bool subsets = pts.size() >= few_points;
+  CentredPoints near = centred;
+  Frame anchor = c.axes;
+  double reach = -1;  // no subset yet
   for (double step = 0.05; step > 1e-10; step *= 0.5) {
     const double cs = std::cos(step), sn = std::sin(step);
     bool improved = true;
@@ -208,7 +265,15 @@ BoxCandidate refine(const std::vector<Vec3>& pts, BoxCandidate c) {
             if (!x && !y && !z) continue;
             const Vec3 w = unit(double(x) * c.axes[0] + double(y) * c.axes[1] + double(z) * c.axes[2]);
             const Frame g = rotate(c.axes, w, cs, sn);
-            const double v = centred.box_volume(g);
+            // a rotation by `step` moves an axis by 2 sin(step / 2) < step: a
+            // subset about the current frame with reach 4 step serves this trial
+            // and those of the next moves, until the frame has drifted too far
+            if (subsets && (axis_distance(g, anchor) > reach || reach > 8 * step)) {
+              anchor = c.axes, reach = 4 * step;
+              near = centred.near_extremes(anchor, reach);
+            }
+            const bool covered = subsets && axis_distance(g, anchor) <= reach;
+            const double v = covered ? near.box_volume(g) : centred.box_volume(g);
             if (v < c.volume * (1 - 1e-15)) c = {g, v}, improved = true;
           }
     }

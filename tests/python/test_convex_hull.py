@@ -307,3 +307,16 @@ def test_hull_is_invariant_under_power_of_two_scaling(exponent):
     assert scaled.vertex_indices.tolist() == hull.vertex_indices.tolist()
     assert len(hull.vertex_indices) > 8  # the rounding made face points extreme
     assert scaled.volume == pytest.approx(np.ldexp(hull.volume, 3 * exponent), rel=1e-12)
+
+
+def test_coplanar_facets_are_triangulated_alike_on_every_call():
+    """box.STL's faces are grids of exactly coplanar points, which quickhull may
+    triangulate many ways: which one must not depend on where the heap puts its
+    vertices (CGAL ordered them by address, and 8 calls in 10 differed). Oracle: the
+    first call's triangles, with allocations of other sizes held in between."""
+    points = np.ascontiguousarray(load_data_mesh("trimesh/box.STL").vertices, dtype=np.float64)
+    first = sq.convex_hull(points).triangles
+    held = []
+    for size in (10, 3000, 70, 1200, 5, 2500, 400, 90):
+        held.append([np.empty(size + k) for k in range(50)])
+        assert np.array_equal(sq.convex_hull(points).triangles, first)

@@ -42,7 +42,8 @@ Point point(const PointsView& p, index_t i) {
 // coefficients, and fails on real scans (an assertion, or heap corruption without
 // assertions, on 300k armadillo vertices). Convex_hull_traits_3 with Tag_true keeps
 // planes as point triples and filters the predicate exactly.
-using ExactTraits = CGAL::Convex_hull_traits_3<K, CGAL::Default, CGAL::Tag_true>;
+// A type of our own (not an alias), so that PointOrder below applies to it alone.
+struct ExactTraits : CGAL::Convex_hull_traits_3<K, CGAL::Default, CGAL::Tag_true> {};
 
 // Quickhull's choice of the farthest outside point only orders the work: every
 // point of an outside set is already strictly outside (an exact test), so any of
@@ -133,6 +134,56 @@ struct AdaptiveTraits : Base {
   Has_on_positive_side_3 has_on_positive_side_3_object() const { return {}; }
   Oriented_side_3 oriented_side_3_object() const { return {}; }
 };
+
+// The order of quickhull's triangulation vertices, in place of CGAL's address
+// order: by point, lexicographically (vertices of a hull are distinct points; a
+// tie falls back to the address). ch_quickhull_3_scan keys the border of the
+// region a new point sees by vertex handle (a std::map) and starts the new
+// facets at its least key: by address, which depends on the heap, the
+// triangles of coplanar facets came out differently from one call to the next.
+template <class V>
+struct PointOrder {
+  template <class Stamp>
+  static void set_time_stamp(V*, Stamp&) {}
+  static void initialize_time_stamp(V*) {}
+  static std::size_t time_stamp(const V*) { return 0; }
+  static std::size_t hash_value(const V* v) { return reinterpret_cast<std::uintptr_t>(v) / sizeof(V); }
+  static bool less(const V* a, const V* b) {
+    if (a == nullptr || b == nullptr) return a == nullptr && b != nullptr;
+    const auto& p = a->point();
+    const auto& q = b->point();
+    for (int k = 0; k < 3; ++k)
+      if (p[k] != q[k]) return p[k] < q[k];
+    return a < b;
+  }
+};
+
+}  // namespace
+}  // namespace shapequery::detail
+
+namespace CGAL {  // quickhull's vertices, with each of our traits: see PointOrder
+template <class Base, class Vb>
+struct Get_time_stamper<
+    Convex_hull_vertex_base_2<GT3_for_CH3<shapequery::detail::AdaptiveTraits<Base>>, Vb>, false> {
+  using type = shapequery::detail::PointOrder<
+      Convex_hull_vertex_base_2<GT3_for_CH3<shapequery::detail::AdaptiveTraits<Base>>, Vb>>;
+};
+template <class Vb>
+struct Get_time_stamper<
+    Convex_hull_vertex_base_2<GT3_for_CH3<shapequery::detail::FastFarthestTraits>, Vb>, false> {
+  using type = shapequery::detail::PointOrder<
+      Convex_hull_vertex_base_2<GT3_for_CH3<shapequery::detail::FastFarthestTraits>, Vb>>;
+};
+template <class Vb>
+struct Get_time_stamper<
+    Convex_hull_vertex_base_2<GT3_for_CH3<shapequery::detail::ExactTraits>, Vb>, false> {
+  using type = shapequery::detail::PointOrder<
+      Convex_hull_vertex_base_2<GT3_for_CH3<shapequery::detail::ExactTraits>, Vb>>;
+};
+}  // namespace CGAL
+
+namespace shapequery::detail {
+namespace {
 
 // Moves to the front of `pts` three points spanning a large triangle, and says
 // whether some point lies far enough off its plane for FastFarthestTraits.
