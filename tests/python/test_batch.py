@@ -292,6 +292,19 @@ def test_a_killed_worker_loses_and_doubles_no_row(tmp_path, mesh_folder, client)
     assert killed not in client.run(os.getpid).values()  # a new process took its place
 
 
+def kill_workers_running(client: Client, wanted, killed: list[int], stop: threading.Event,
+                         most: int | None = None, pause: float = 0.02) -> None:
+    """SIGKILLs each worker process (once) that runs a task ``wanted(keys)`` accepts, until
+    ``stop`` is set or ``most`` were killed; their pids go to ``killed``."""
+    while not stop.is_set() and (most is None or len(killed) < most):
+        for worker, keys in client.processing().items():
+            pid = worker_pid(client, worker) if wanted(keys) else None
+            if pid is not None and pid not in killed:
+                os.kill(pid, signal.SIGKILL)
+                killed.append(pid)
+        time.sleep(pause)
+
+
 def test_files_go_to_tasks_in_runs_of_consecutive_small_files(tmp_path, monkeypatch):
     """Oracle, by brute force over the sizes: the runs concatenate to the input; each
     holds one file or stays within the bytes and the files allowed; each is maximal
@@ -331,17 +344,15 @@ def test_tasks_of_several_files_equal_serial_answers_and_survive_a_killed_worker
     killed: list[int] = []
     stop = threading.Event()
 
+    first: list = []  # the key of the first task seen running
+
+    def is_the_first_task(keys) -> bool:
+        if not first and keys:
+            first.append(keys[0])
+        return bool(first) and first[0] in keys
+
     def kill_whoever_runs_the_first_task() -> None:
-        target = None
-        while not stop.is_set() and len(killed) < 2:
-            for worker, keys in client.processing().items():
-                if target is None and keys:
-                    target = keys[0]
-                pid = worker_pid(client, worker) if target in keys else None
-                if pid is not None and pid not in killed:
-                    os.kill(pid, signal.SIGKILL)
-                    killed.append(pid)
-            time.sleep(0.005)
+        kill_workers_running(client, is_the_first_task, killed, stop, most=2, pause=0.005)
 
     killer = threading.Thread(target=kill_whoever_runs_the_first_task, daemon=True)
     killer.start()
@@ -361,7 +372,8 @@ def test_tasks_of_several_files_equal_serial_answers_and_survive_a_killed_worker
         with pytest.raises(Exception) as serial:
             sq.load(collection / "bad" / path.name)
         assert by_name[path.name]["error"] == f"{type(serial.value).__name__}: {serial.value}"
-    client.wait_for_workers(2, timeout=60)
+    # two replacements: at load 17 on 2 cores they took over 60 s
+    client.wait_for_workers(2, timeout=180)
 
 
 def test_a_file_whose_worker_dies_twice_is_a_failed_row(tmp_path, mesh_folder, client):
@@ -373,15 +385,7 @@ def test_a_file_whose_worker_dies_twice_is_a_failed_row(tmp_path, mesh_folder, c
     stop = threading.Event()
 
     def kill_whoever_runs_it() -> None:
-        while not stop.is_set():
-            for worker, keys in client.processing().items():
-                if not keys:
-                    continue
-                pid = worker_pid(client, worker)
-                if pid is not None and pid not in killed:
-                    os.kill(pid, signal.SIGKILL)
-                    killed.append(pid)
-            time.sleep(0.02)
+        kill_workers_running(client, bool, killed, stop)
 
     killer = threading.Thread(target=kill_whoever_runs_it, daemon=True)
     killer.start()
