@@ -145,7 +145,7 @@ def breakdown(paths: list[str]) -> dict:
     theirs: dict[str, float] = dict.fromkeys(["load", *(k for k, _ in calls)], 0.0)
     for path in paths:
         start = time.perf_counter()
-        file = _File(sq.load(path), "fast")
+        file = _File(sq.load(path), "fast", DEFAULT_QUERIES)
         ours["load"] += time.perf_counter() - start
         for query in DEFAULT_QUERIES:
             start = time.perf_counter()
