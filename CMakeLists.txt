@@ -88,6 +88,7 @@ set(SHAPEQUERY_SOURCES
   cpp/src/union_volume.cpp
   cpp/src/union_distance.cpp
   cpp/src/dual_shape.cpp
+  cpp/src/union_medial_axis.cpp
 )
 
 add_library(shapequery ${SHAPEQUERY_SOURCES})
@@ -96,7 +97,7 @@ add_library(shapequery ${SHAPEQUERY_SOURCES})
 # of their compile time, and it is paid once per unit (regular + crust + dual shape: 38 s
 # of CPU as one unit against 90 s as three).
 set_source_files_properties(cpp/src/regular_triangulation.cpp cpp/src/power_crust.cpp
-  cpp/src/dual_shape.cpp PROPERTIES UNITY_GROUP regular_triangulation_3)
+  cpp/src/dual_shape.cpp cpp/src/union_medial_axis.cpp PROPERTIES UNITY_GROUP regular_triangulation_3)
 set_source_files_properties(cpp/src/delaunay.cpp cpp/src/poles.cpp
   PROPERTIES UNITY_GROUP delaunay_triangulation_3)
 # convex_decomposition.cpp stays a unit of its own: Nef_polyhedron_3 over the exact kernel
@@ -227,7 +228,8 @@ if(SHAPEQUERY_BUILD_PYTHON)
     cpp/bindings/bind_poles.cpp
     cpp/bindings/bind_union_volume.cpp
     cpp/bindings/bind_union_distance.cpp
-    cpp/bindings/bind_dual_shape.cpp)
+    cpp/bindings/bind_dual_shape.cpp
+    cpp/bindings/bind_union_medial_axis.cpp)
   target_link_libraries(_core PRIVATE shapequery)
   # The bindings are small and all parse pybind11 and numpy's headers, which cost more than
   # their own code: compiled as a few unity batches they take a fraction of the time.

@@ -9,7 +9,9 @@ its own (so that its peak RSS is its own, read from ``wait4``):
 
 * ``delaunay``: ``sq.delaunay`` of the samples alone, the floor;
 * ``pipeline``: ``sq.medial_axis`` (poles, power-crust labels + crust + power shape,
-  inner balls, dual shape), with the time of every stage;
+  inner balls, dual shape, M_I), with the time of every stage; then, on its inner balls,
+  ``sq.dual_shape`` and ``sq.union_medial_axis`` back to back (their ratio: M_I's target
+  is within 2x of the dual shape);
 * ``powercrust``: Amenta's powercrust 1.2 (the kubkon/powercrust port, built by you
   outside the repository: ``gcc -O2 -fcommon src/*.c -o powercrust -lm``), run as
   ``powercrust -m 1000000 -s SEED -i samples.pts`` under ``ulimit -s unlimited`` in a
@@ -26,7 +28,8 @@ Gaussian noise of 1e-5 (exactly cospherical or coplanar samples force CGAL's exa
 arithmetic; powercrust rounds to a 1e-6 grid anyway).
 
 Prints a table of wall times, peak memory and ratios, and PASS/FAIL for the targets:
-poles within 1.3x of the Delaunay floor; the pipeline at least 5x faster than powercrust
+poles within 1.3x of the Delaunay floor; M_I within 2x of the dual shape on the same
+balls; the pipeline at least 5x faster than powercrust
 with at most a quarter of its memory; 10^6 real-surface samples under 8 GB.
 Timings are noisy on a loaded machine: the load average is printed with every run.
 """
@@ -107,7 +110,14 @@ def worker(mode: str, path: str, threads: int | None) -> None:
         topo = sq.topology(ma.crust)
         out["crust"] = {"faces": topo.faces, "closed": topo.is_closed, "genus": topo.genus}
         out["dual_chi"] = ma.dual_shape.euler_characteristic
-    out["seconds"] = time.perf_counter() - start
+        out["axis_chi"] = ma.union_medial_axis.euler_characteristic
+        b = ma.inner_balls
+        begin = time.perf_counter()
+        sq.dual_shape(b.centers, b.radii)
+        middle = time.perf_counter()
+        sq.union_medial_axis(b.centers, b.radii)
+        out["dual_vs_axis"] = [middle - begin, time.perf_counter() - middle]
+    out["seconds"] = time.perf_counter() - start - sum(out.get("dual_vs_axis", [0.0]))
     print(json.dumps(out))
 
 
@@ -277,7 +287,10 @@ def report(rec: dict[str, Any]) -> None:
             print(f"    {stage:<16} {seconds:9.3f} s{extra}")
         print(f"    poles {p['poles']}, inner {p['inner']}, unlabeled {p['unlabeled']}; crust "
               f"{p['crust']['faces']} faces, closed {p['crust']['closed']}, genus "
-              f"{p['crust']['genus']}; dual shape chi {p['dual_chi']}")
+              f"{p['crust']['genus']}; dual shape chi {p['dual_chi']}; M_I chi {p['axis_chi']}")
+        dual, axis = p["dual_vs_axis"]
+        print(f"    same balls, back to back: dual_shape {dual:.3f} s, union_medial_axis "
+              f"{axis:.3f} s, ratio {axis / dual:.2f}x")
     pc = rec.get("powercrust")
     if pc and "inner" in pc and "seconds" in p:
         print(f"    powercrust: inner poles {pc['inner']}, crust faces {pc['crust_faces']}")
@@ -293,6 +306,9 @@ def summary(records: list[dict[str, Any]]) -> None:
         if "stages" in p and "seconds" in d:
             ratio = p["stages"]["poles"] / d["seconds"]
             print(f"  {'PASS' if ratio <= 1.3 else 'FAIL'} poles within 1.3x of delaunay ({tag}): {ratio:.2f}x")
+            dual, axis = p["dual_vs_axis"]
+            print(f"  {'PASS' if axis <= 2 * dual else 'FAIL'} union_medial_axis within 2x of "
+                  f"dual_shape ({tag}): {axis / dual:.2f}x")
         if "stages" in p and pc:
             if "inner" in pc:
                 t, m = pc["wall"] / p["wall"], pc["rss"] / p["rss"]

@@ -36,6 +36,7 @@ void bind_poles(py::module_& m);
 void bind_union_volume(py::module_& m);
 void bind_union_distance(py::module_& m);
 void bind_dual_shape(py::module_& m);
+void bind_union_medial_axis(py::module_& m);
 }  // namespace shapequery::bindings
 
 PYBIND11_MODULE(_core, m, py::mod_gil_not_used()) {
@@ -74,4 +75,5 @@ PYBIND11_MODULE(_core, m, py::mod_gil_not_used()) {
   bind_union_volume(m);
   bind_union_distance(m);
   bind_dual_shape(m);
+  bind_union_medial_axis(m);
 }

@@ -19,6 +19,7 @@
 #include "shapequery/simplicial_complex.hpp"
 #include "shapequery/topology.hpp"
 #include "shapequery/union_distance.hpp"
+#include "shapequery/union_medial_axis.hpp"
 #include "shapequery/union_volume.hpp"
 #include "shapequery/voronoi.hpp"
 
@@ -187,6 +188,15 @@ void bind_records(py::module_& m) {
       .matrix("points", &UnionBoundaryDistance::points)
       .vector("ball", &UnionBoundaryDistance::ball)
       .vector("distances", &UnionBoundaryDistance::distances);
+  RecordClass<UnionMedialAxis>(m, "UnionMedialAxis")
+      .matrix("points", &UnionMedialAxis::points)
+      .vector("radii", &UnionMedialAxis::radii)
+      .vector("vertices", &UnionMedialAxis::vertices)
+      .matrix("edges", &UnionMedialAxis::edges)
+      .matrix("triangles", &UnionMedialAxis::triangles)
+      .vector("polygon_offsets", &UnionMedialAxis::polygon_offsets)
+      .vector("polygon_indices", &UnionMedialAxis::polygon_indices)
+      .value("n_sides", &UnionMedialAxis::n_sides);
 }
 
 }  // namespace shapequery::bindings

@@ -17,7 +17,7 @@ from ._errors import (
     ShapeQueryError,
 )
 from ._mesh import Mesh, as_mesh
-from ._shapes import Balls, SimplicialComplex
+from ._shapes import Balls, SimplicialComplex, UnionMedialAxis
 from .batch import batch
 from .bounds import (
     AxisAlignedBox,
@@ -67,6 +67,7 @@ from .union import (
     dual_shape,
     union_boundary_distance,
     union_distance,
+    union_medial_axis,
     union_volume,
 )
 
@@ -102,6 +103,7 @@ __all__ = [
     "Topology",
     "Triangulation",
     "UnionBoundaryDistance",
+    "UnionMedialAxis",
     "UnionVolume",
     "aabb",
     "angle_deficits",
@@ -140,6 +142,7 @@ __all__ = [
     "topology",
     "union_boundary_distance",
     "union_distance",
+    "union_medial_axis",
     "union_volume",
     "vertex_areas",
     "vertex_normals",

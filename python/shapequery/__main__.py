@@ -71,9 +71,10 @@ POINT_FORMATS = (".xyz", ".pts", ".txt", ".npy")
 def _add_medial_axis_parser(commands: Any) -> None:
     p = commands.add_parser(
         "medial-axis",
-        help="poles, inner balls, power crust, power shape and dual shape of a sample",
+        help="poles, inner balls, power crust, power shape, dual shape and M_I of a sample",
         description="Computes the medial-axis approximations of a surface sample and writes "
-        "inner_balls.ply, poles.ply, power_shape.ply, dual_shape.ply and crust.ply to OUTDIR.")
+        "inner_balls.ply, poles.ply, power_shape.ply, dual_shape.ply, union_medial_axis.ply "
+        "and crust.ply to OUTDIR.")
     p.add_argument("input", help="a point file (.xyz, .pts, .txt: x y z per line; .npy: an "
                    "(n, 3) array) or a mesh (PLY, OBJ, OFF, STL) whose vertices are used")
     p.add_argument("-o", "--output", required=True, metavar="OUTDIR", help="output folder")

@@ -9,7 +9,7 @@ import numpy as np
 from ._mesh import Mesh
 from ._typing import Float64Array, Int64Array
 
-__all__ = ["Balls", "SimplicialComplex"]
+__all__ = ["Balls", "SimplicialComplex", "UnionMedialAxis"]
 
 
 @dataclass(frozen=True)
@@ -79,3 +79,45 @@ class SimplicialComplex:
         """The triangles as a :class:`Mesh` over the vertices they use (for viewers)."""
         used, inverse = np.unique(self.triangles, return_inverse=True)
         return Mesh(self.points[used], inverse.reshape(-1, 3).astype(np.int64))
+
+
+@dataclass(frozen=True)
+class UnionMedialAxis(SimplicialComplex):
+    """The medial axis of a union of balls: convex polygons (its sheets), bare edges and points.
+
+    A :class:`SimplicialComplex` over its own points: ``triangles`` fan every polygon
+    from its first corner and ``edges`` hold every polygon side, every fan diagonal and
+    the bare edges, so the Euler characteristic is that of the polygons' complex. It
+    saves with :func:`save_complex` and draws with :meth:`surface` like any complex.
+
+    Attributes
+    ----------
+    radii : (p,) float64
+        Each point's distance to the union's boundary: the radius of the medial ball
+        centred there.
+    polygon_offsets : (m + 1,) int64
+    polygon_indices : (polygon_offsets[-1],) int64
+        The m polygons in CSR form, corners in cyclic order (indices into ``points``).
+
+    Examples
+    --------
+    >>> import numpy as np, shapequery as sq
+    >>> m = sq.union_medial_axis([[0, 0, 0], [1, 0, 0]], [1.0, 1.0])
+    >>> m.points[m.edges[0]].tolist(), m.radii.tolist()   # the segment of the centres
+    ([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]], [1.0, 1.0])
+    >>> m.n_polygons, m.euler_characteristic
+    (0, 1)
+    """
+
+    radii: Float64Array
+    polygon_offsets: Int64Array
+    polygon_indices: Int64Array
+
+    @property
+    def n_polygons(self) -> int:
+        """The number of polygons (sheets' pieces)."""
+        return int(len(self.polygon_offsets) - 1)
+
+    def polygon(self, k: int) -> Int64Array:
+        """The corners of polygon ``k`` in cyclic order, indices into ``points``."""
+        return self.polygon_indices[self.polygon_offsets[k]:self.polygon_offsets[k + 1]]

@@ -2,7 +2,8 @@
 
 poles -> labels (the power crust's propagation, or a closed mesh, or oriented normals)
 -> the power crust and the power shape (one regular triangulation of the poles) ->
-the inner balls B_I -> their dual shape (the weighted alpha shape at alpha = 0).
+the inner balls B_I -> their dual shape (the weighted alpha shape at alpha = 0) and
+the exact medial axis M_I of their union.
 """
 
 from __future__ import annotations
@@ -20,7 +21,7 @@ from numpy.typing import ArrayLike
 
 from ._errors import DegenerateInputError
 from ._mesh import Mesh
-from ._shapes import Balls, SimplicialComplex
+from ._shapes import Balls, SimplicialComplex, UnionMedialAxis
 from ._typing import Float64Array, Int8Array, MeshLike
 from ._validate import points_array, progress_stream
 from .crust import power_crust
@@ -28,7 +29,7 @@ from .io import save, save_balls, save_complex
 from .poles import Poles
 from .poles import poles as compute_poles
 from .topology import topology
-from .union import dual_shape
+from .union import dual_shape, union_medial_axis
 
 __all__ = ["MedialAxis", "medial_axis"]
 
@@ -62,6 +63,10 @@ class MedialAxis:
         The dual complex of the union of the inner balls (over ``inner_balls.centers``),
         homotopy equivalent to the union (Amenta & Kolluri, Theorem 14); empty when
         the inner balls do not span 3-D (fewer than 4, or coplanar).
+    union_medial_axis : UnionMedialAxis
+        M_I, the exact medial axis of the union of the inner balls (its sheets as
+        polygons, each point with its medial radius), homotopy equivalent to the
+        solid on a dense sample (Theorem 14), the paper's Figure 2 (right).
     crust : Mesh
         The power crust: polygons between inner and outer power cells.
     timings : dict of str to float
@@ -76,6 +81,7 @@ class MedialAxis:
     inner_balls: Balls
     power_shape: SimplicialComplex
     dual_shape: SimplicialComplex
+    union_medial_axis: UnionMedialAxis
     crust: Mesh
     timings: dict[str, float] = field(default_factory=dict)
 
@@ -102,6 +108,10 @@ class MedialAxis:
         for label, k in (("power shape", self.power_shape), ("dual shape", self.dual_shape)):
             rows.append((label, f"{len(k.vertices)} V, {len(k.edges)} E, {len(k.triangles)} F, "
                                 f"{len(k.tetrahedra)} T: chi {k.euler_characteristic}"))
+        m = self.union_medial_axis
+        rows.append(("medial axis M_I", f"{len(m.points)} V, {len(m.edges)} E, "
+                                        f"{m.n_polygons} polygons ({len(m.triangles)} F): "
+                                        f"chi {m.euler_characteristic}"))
         rows.append(("power crust", f"{t.faces} faces, closed {t.is_closed}, {t.components} "
                                     f"components, genus {genus}, chi {t.euler_characteristic}"))
         rows.append(("stages", ", ".join(f"{k} {v:.3f} s" for k, v in self.timings.items())))
@@ -112,8 +122,8 @@ class MedialAxis:
 
         Files: ``inner_balls.ply`` (centres with a ``radius`` property), ``poles.ply``
         (every pole with ``radius``, ``label``, ``confidence``, ``from_box``),
-        ``power_shape.ply`` and ``dual_shape.ply`` (vertices, edges, triangles),
-        ``crust.ply`` (the polygon mesh).
+        ``power_shape.ply``, ``dual_shape.ply`` and ``union_medial_axis.ply`` (vertices,
+        edges, triangles; the axis's polygons fanned), ``crust.ply`` (the polygon mesh).
 
         Returns
         -------
@@ -122,13 +132,15 @@ class MedialAxis:
         """
         os.makedirs(outdir, exist_ok=True)
         paths = {k: os.path.join(os.fspath(outdir), f"{k}.ply")
-                 for k in ("inner_balls", "poles", "power_shape", "dual_shape", "crust")}
+                 for k in ("inner_balls", "poles", "power_shape", "dual_shape",
+                           "union_medial_axis", "crust")}
         save_balls(paths["inner_balls"], self.inner_balls)
         save_balls(paths["poles"], Balls(self.poles.centers, self.poles.radii), properties={
             "label": self.labels, "confidence": self.confidence,
             "from_box": np.asarray(self.poles.from_box, dtype=bool)})
         save_complex(paths["power_shape"], self.power_shape)
         save_complex(paths["dual_shape"], self.dual_shape)
+        save_complex(paths["union_medial_axis"], self.union_medial_axis)
         save(paths["crust"], self.crust)
         return paths
 
@@ -141,7 +153,7 @@ def medial_axis(
     threads: int | None = None,
     progress: bool | TextIO = False,
 ) -> MedialAxis:
-    """Poles, labels, inner balls, power crust, power shape and dual shape of a sample.
+    """Poles, labels, inner balls, power crust, power shape, dual shape and M_I of a sample.
 
     Parameters
     ----------
@@ -163,7 +175,7 @@ def medial_axis(
     MedialAxis
         With ``timings`` per stage: ``poles``, ``power_crust`` (labels, crust and power
         shape from one regular triangulation of the poles), ``inner_balls``,
-        ``dual_shape``.
+        ``dual_shape``, ``union_medial_axis``.
 
     Examples
     --------
@@ -179,11 +191,13 @@ def medial_axis(
     (True, True)
     >>> ma.dual_shape.euler_characteristic, sq.topology(ma.crust).genus   # a solid torus
     (0, 1)
+    >>> ma.union_medial_axis.euler_characteristic                     # M_I: Theorem 14
+    0
     """
     samples = points_array(points, "points")
     stream: TextIO | None = progress_stream(progress)
     timings: dict[str, float] = {}
-    stages = 4
+    stages = 5
 
     def stage(k: int, name: str, fn: Callable[[], T]) -> T:
         with _progress(stream, f"[{k}/{stages}] {name}") as done:
@@ -210,8 +224,9 @@ def medial_axis(
             return _empty_complex(balls.centers)
 
     dual = stage(4, "dual_shape", make_dual)
+    axis = stage(5, "union_medial_axis", lambda: union_medial_axis(balls.centers, balls.radii))
     return MedialAxis(samples, p, crust.labels, crust.confidence, method, balls,
-                      crust.power_shape, dual, crust.mesh, timings)
+                      crust.power_shape, dual, axis, crust.mesh, timings)
 
 
 def _empty_complex(points: Float64Array) -> SimplicialComplex:

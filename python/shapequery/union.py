@@ -1,4 +1,4 @@
-"""Unions of balls: exact volume, distances to the boundary, the dual shape.
+"""Unions of balls: exact volume, distances to the boundary, the dual shape, the medial axis.
 
 A union of balls is given by its centres ``(k, 3)`` and radii ``(k,)`` (any
 finite radii >= 0; identical balls count once). The power diagram of the balls
@@ -20,7 +20,7 @@ from numpy.typing import ArrayLike
 from . import _core
 from ._dask import is_dask_array, map_point_chunks
 from ._errors import InvalidInputError
-from ._shapes import SimplicialComplex
+from ._shapes import SimplicialComplex, UnionMedialAxis
 from ._typing import Float64Array, Int64Array
 from ._validate import (
     allocation,
@@ -38,6 +38,7 @@ __all__ = [
     "dual_shape",
     "union_boundary_distance",
     "union_distance",
+    "union_medial_axis",
     "union_volume",
 ]
 
@@ -305,3 +306,71 @@ def dual_shape(centers: ArrayLike, radii: ArrayLike) -> SimplicialComplex:
     c, r = _balls(centers, radii)
     k = _core.dual_shape(c, r)
     return SimplicialComplex(c, k.vertices, k.edges, k.triangles, k.tetrahedra)
+
+
+def union_medial_axis(centers: ArrayLike, radii: ArrayLike) -> UnionMedialAxis:
+    """The exact interior medial axis of a union of balls.
+
+    The medial axis M of the union U is the closure of the points of U with two or
+    more nearest points on its boundary. The construction is Amenta & Kolluri's ("The
+    medial axis of a union of balls", Comput. Geom. 20, 2001), which joins Attali &
+    Montanvert's characterisation to the combinatorics of the dual shape K (the
+    weighted alpha complex at 0, :func:`dual_shape`). Let V be the vertices of the
+    boundary of U: the points on three spheres inside no ball, which are where the
+    power edges of K's triangles leave U. Then M is the union of
+
+    * the simplices of K that are faces of no other simplex of K and are not
+      tetrahedra, whole: a lone ball's centre, the segment of the centres of two balls
+      that meet no third (their intersection circle is all boundary and every point
+      of the segment is equidistant from it), the triangle of three centres whose
+      power edge leaves U at both ends (its two boundary vertices are mirror images
+      in the triangle's plane); and
+    * the Voronoi diagram of V (its polygons, edges and vertices) inside the
+      tetrahedra of K: in a tetrahedron of K every nearest boundary point is a vertex
+      of the boundary, so M there is where two or more vertices are nearest. A lone
+      tetrahedron's axis is the cone from the centre of its four boundary vertices
+      over its six edges.
+
+    The power diagram of the balls restricted to U is not part of it: on a power
+    face inside U, the nearest boundary point is the nearer crease point, one.
+
+    Each tetrahedron of K is clipped by the Voronoi cells of V that meet it (a walk
+    over the Delaunay triangulation of V); corners are named by the planes they lie
+    on, so neighbouring tetrahedra share them. The points lying on the centres'
+    planes by construction (a bisector of two vertices on a common sphere passes
+    through its centre) are put on them exactly. About as fast as the dual shape plus
+    a Delaunay triangulation of V.
+
+    Parameters
+    ----------
+    centers : (k, 3) array_like
+        Any number of balls, in any position (none: an empty complex).
+    radii : (k,) array_like
+        Finite, >= 0. Balls covered by others have no part in the axis; identical
+        balls count once.
+
+    Returns
+    -------
+    UnionMedialAxis
+        Over its own points, each with its medial radius (its distance to the
+        boundary of U). Its Euler characteristic is the union's (the axis is
+        homotopy equivalent to it).
+
+    Examples
+    --------
+    One ball: its centre. Four unit balls on a regular tetrahedron of edge 1.5: six
+    triangles, from each edge to the centre.
+
+    >>> import numpy as np, shapequery as sq
+    >>> sq.union_medial_axis([[1, 2, 3]], [2.0]).points.tolist()
+    [[1.0, 2.0, 3.0]]
+    >>> c = 1.5 / np.sqrt(8) * np.array([[1, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1]])
+    >>> m = sq.union_medial_axis(c, np.ones(4))
+    >>> len(m.points), len(m.edges), m.n_polygons, m.euler_characteristic
+    (5, 10, 6, 1)
+    """
+    c, r = _balls(centers, radii)
+    m = _core.union_medial_axis(c, r)
+    return UnionMedialAxis(m.points, m.vertices, m.edges, m.triangles,
+                           np.zeros((0, 4), np.int64), m.radii, m.polygon_offsets,
+                           m.polygon_indices)

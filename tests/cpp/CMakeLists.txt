@@ -29,6 +29,7 @@ add_executable(shapequery_tests
   test_union_volume.cpp
   test_union_distance.cpp
   test_dual_shape.cpp
+  test_union_medial_axis.cpp
   test_convex_decomposition.cpp)
 target_link_libraries(shapequery_tests PRIVATE shapequery::shapequery Catch2::Catch2)
 # Catch2 2.x is one large header that every test file parses: parse it once.

@@ -268,6 +268,7 @@ def _cases() -> dict[str, Callable[[], Case]]:
         "union_boundary_distance": _balls_case(
             lambda c, r: sq.union_boundary_distance(c, r, _points(200) * 3), 1000, "radii"),
         "dual_shape": _balls_case(sq.dual_shape, 500, "radii", bad=2.0),
+        "union_medial_axis": _balls_case(sq.union_medial_axis, 300, "radii", bad=2.0),
     }
 
 

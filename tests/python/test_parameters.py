@@ -147,6 +147,8 @@ TABLE: dict[str, tuple[Call, dict[str, Any], dict[str, str]]] = {
                                  "per_ball": "count", "seed": "seed"}),
     "union_distance": (sq.union_distance, {"centers": CENTERS, "radii": RADII, "points": CENTERS},
                        {"centers": "points", "radii": "radii", "points": "points"}),
+    "union_medial_axis": (sq.union_medial_axis, {"centers": CENTERS, "radii": RADII},
+                          {"centers": "points", "radii": "radii"}),
     "union_volume": (sq.union_volume,
                      {"centers": CENTERS, "radii": RADII, "method": "monte_carlo",
                       "samples": 100},

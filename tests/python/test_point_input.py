@@ -44,6 +44,7 @@ ENTRY_POINTS = {
     "union_boundary_distance[samples]": (
         lambda x: sq.union_boundary_distance(P3, np.full(20, 0.1), x), "samples", 3),
     "dual_shape": (lambda x: sq.dual_shape(x, np.full(len(x), 0.1)), "centers", 3),
+    "union_medial_axis": (lambda x: sq.union_medial_axis(x, np.full(len(x), 0.1)), "centers", 3),
 }
 
 #: entry points whose answer for empty input is documented (no balls: volume 0,

@@ -159,6 +159,7 @@ FAMILIES = {
         "union_boundary_distance": lambda i: sq.union_boundary_distance(
             i["centers"], i["radii"], i["queries"][:100] * 3),
         "dual_shape": lambda i: sq.dual_shape(i["centers"], i["radii"]),
+        "union_medial_axis": lambda i: sq.union_medial_axis(i["centers"], i["radii"]),
     },
 }
 

@@ -34,4 +34,5 @@
 #include "shapequery/voronoi.hpp"
 #include "shapequery/dual_shape.hpp"
 #include "shapequery/union_distance.hpp"
+#include "shapequery/union_medial_axis.hpp"
 #include "shapequery/union_volume.hpp"

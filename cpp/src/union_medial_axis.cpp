@@ -1,0 +1,584 @@
+#include "shapequery/union_medial_axis.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cfloat>
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "detail/alpha_complex.hpp"
+#include "detail/delaunay_triangulation.hpp"
+#include "detail/power_vertex.hpp"
+#include "detail/regular_triangulation.hpp"
+#include "shapequery/error.hpp"
+
+namespace shapequery {
+
+namespace {
+
+using Vec = std::array<double, 3>;
+
+Vec sub(const Vec& a, const Vec& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Vec cross(const Vec& a, const Vec& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+double norm2(const Vec& a) { return dot(a, a); }
+
+template <class P>
+Vec vec(const P& p) {
+  return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+}
+
+/// A vertex of the boundary of the union: a point on the spheres of `balls`
+/// (a triangle of the dual shape) inside no ball.
+struct BoundaryVertex {
+  Vec at;
+  std::array<index_t, 3> balls;
+};
+
+bool on_sphere_of(const BoundaryVertex& v, index_t ball) {
+  return v.balls[0] == ball || v.balls[1] == ball || v.balls[2] == ball;
+}
+
+/// Where the power edge of each triangle of the dual shape leaves the union:
+/// the line of the triangle's power point o and normal n meets the three
+/// spheres at o +- h n (h^2 = -power of o); such a point is a boundary vertex
+/// when it lies on the power edge, between the power vertices of the two
+/// cells (a hull facet's edge is a ray, away from its cell's fourth vertex).
+template <class Tr, class Cell>
+std::vector<BoundaryVertex> boundary_vertices(const Tr& tr, const std::vector<Cell>& cells,
+                                              const std::vector<char>& facet_in,
+                                              const double* xyz, const double* weights) {
+  const auto power_point = tr.geom_traits().construct_weighted_circumcenter_3_object();
+  std::vector<BoundaryVertex> out;
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    const Cell c = cells[k];
+    for (int i = 0; i < 4; ++i) {
+      const Cell nb = c->neighbor(i);
+      if (!facet_in[4 * k + i] || static_cast<std::size_t>(nb->info()) < k) continue;
+      const auto& p = c->vertex((i + 1) & 3)->point();
+      const auto& q = c->vertex((i + 2) & 3)->point();
+      const auto& r = c->vertex((i + 3) & 3)->point();
+      const Vec o = vec(power_point(p, q, r));
+      const Vec a = vec(p.point()), b = vec(q.point()), d = vec(r.point());
+      Vec n = cross(sub(b, a), sub(d, a));
+      const double len = std::sqrt(norm2(n));
+      if (!(len > 0)) continue;
+      n = {n[0] / len, n[1] / len, n[2] / len};
+      const double h2 = CGAL::to_double(p.weight()) - norm2(sub(o, a));
+      if (!(h2 > 0)) continue;
+      const double h = std::sqrt(h2);
+      double lo = -HUGE_VAL, hi = HUGE_VAL;
+      double ends[2];
+      int n_ends = 0;
+      for (const Cell cell : {c, nb}) {
+        if (tr.is_infinite(cell)) continue;
+        // Nearly flat cells are common among polar balls: quadruple precision there.
+        const double* corner[4];
+        double w[4];
+        for (int j = 0; j < 4; ++j) {
+          const index_t b = cell->vertex(j)->info();
+          corner[j] = xyz + 3 * b;
+          w[j] = weights[b];
+        }
+        Vec vertex;
+        detail::power_vertex(corner, w, vertex.data());
+        ends[n_ends++] = dot(sub(vertex, o), n);
+      }
+      if (n_ends == 2) {
+        lo = std::min(ends[0], ends[1]);
+        hi = std::max(ends[0], ends[1]);
+      } else if (n_ends == 1) {
+        const Cell finite = tr.is_infinite(c) ? nb : c;
+        const int opposite = tr.is_infinite(c) ? nb->index(c) : i;
+        const double side = dot(sub(vec(finite->vertex(opposite)->point().point()), o), n);
+        (side > 0 ? hi : lo) = ends[0];
+      }
+      const std::array<index_t, 3> balls = detail::sorted_row<3>(
+          {c->vertex((i + 1) & 3)->info(), c->vertex((i + 2) & 3)->info(),
+           c->vertex((i + 3) & 3)->info()});
+      for (const double s : {-h, h})
+        if (s >= lo && s <= hi)
+          out.push_back({{o[0] + s * n[0], o[1] + s * n[1], o[2] + s * n[2]}, balls});
+    }
+  }
+  return out;
+}
+
+/// Plane labels while clipping a tetrahedron: -1 - f is its facet opposite its
+/// vertex f, u >= 0 the bisector of the cell's boundary vertex and vertex u.
+struct PolyVertex {
+  Vec at;
+  index_t ball = -1;               ///< the tetrahedron's vertex (a ball) it is, or -1
+  std::vector<index_t> planes;     ///< the labels of the planes it lies on
+};
+
+struct PolyFace {
+  index_t label;
+  std::vector<int> corners;
+};
+
+/// A convex polytope clipped by half-spaces one at a time, its vertices knowing
+/// the planes they lie on (what names them across tetrahedra and cells).
+struct Polytope {
+  std::vector<PolyVertex> vertices;
+  std::vector<PolyFace> faces;
+
+  /// Keeps the side value <= 0; value[k] is the signed value at vertex k,
+  /// exactly 0 for the vertices known to lie on the plane. Returns false when
+  /// nothing is left.
+  bool clip(const std::vector<double>& value, index_t label, const Vec& normal) {
+    const auto n_old = static_cast<int>(vertices.size());
+    bool any_out = false, any_in = false;
+    for (int k = 0; k < n_old; ++k) {
+      if (value[k] > 0) any_out = true;
+      if (value[k] <= 0) any_in = true;
+    }
+    if (!any_in) return false;
+    if (!any_out) return true;
+    std::vector<int> on_plane;
+    for (int k = 0; k < n_old; ++k)
+      if (value[k] == 0) {
+        vertices[k].planes.push_back(label);
+        on_plane.push_back(k);
+      }
+    std::vector<std::pair<std::pair<int, int>, int>> cut;  // (edge, new vertex)
+    const auto cut_vertex = [&](int a, int b) {
+      const std::pair<int, int> key{std::min(a, b), std::max(a, b)};
+      for (const auto& e : cut)
+        if (e.first == key) return e.second;
+      const double t = value[a] / (value[a] - value[b]);
+      PolyVertex v;
+      for (int c = 0; c < 3; ++c)
+        v.at[c] = vertices[a].at[c] + t * (vertices[b].at[c] - vertices[a].at[c]);
+      for (const index_t p : vertices[a].planes)
+        if (std::find(vertices[b].planes.begin(), vertices[b].planes.end(), p) !=
+            vertices[b].planes.end())
+          v.planes.push_back(p);
+      v.planes.push_back(label);
+      vertices.push_back(std::move(v));
+      const int id = static_cast<int>(vertices.size()) - 1;
+      cut.push_back({key, id});
+      on_plane.push_back(id);
+      return id;
+    };
+    std::vector<PolyFace> kept;
+    kept.reserve(faces.size() + 1);
+    for (auto& f : faces) {
+      std::vector<int> out;
+      const auto m = f.corners.size();
+      for (std::size_t j = 0; j < m; ++j) {
+        const int a = f.corners[j], b = f.corners[(j + 1) % m];
+        if (value[a] <= 0) out.push_back(a);
+        if ((value[a] < 0 && value[b] > 0) || (value[a] > 0 && value[b] < 0))
+          out.push_back(cut_vertex(a, b));
+      }
+      if (out.size() >= 3) kept.push_back({f.label, std::move(out)});
+    }
+    if (on_plane.size() >= 3) kept.push_back({label, order_on_plane(on_plane, normal)});
+    faces = std::move(kept);
+    compact();
+    return !faces.empty();
+  }
+
+  /// Drops the vertices no face uses (cut off), so that later planes do not see them.
+  void compact() {
+    std::vector<int> id(vertices.size(), -1);
+    std::vector<PolyVertex> used;
+    for (auto& f : faces)
+      for (int& k : f.corners) {
+        if (id[k] < 0) {
+          id[k] = static_cast<int>(used.size());
+          used.push_back(std::move(vertices[k]));
+        }
+        k = id[k];
+      }
+    vertices = std::move(used);
+  }
+
+  /// The points of a convex polygon in a plane, in angular order.
+  std::vector<int> order_on_plane(std::vector<int> ids, const Vec& normal) const {
+    Vec mean{0, 0, 0};
+    for (const int k : ids)
+      for (int c = 0; c < 3; ++c) mean[c] += vertices[k].at[c] / static_cast<double>(ids.size());
+    const Vec axis = std::fabs(normal[0]) < 0.6 ? Vec{1, 0, 0} : Vec{0, 1, 0};
+    const Vec e1 = cross(normal, axis), e2 = cross(normal, e1);
+    std::vector<std::pair<double, int>> angle;
+    for (const int k : ids) {
+      const Vec d = sub(vertices[k].at, mean);
+      angle.push_back({std::atan2(dot(d, e2), dot(d, e1)), k});
+    }
+    std::sort(angle.begin(), angle.end());
+    for (std::size_t j = 0; j < ids.size(); ++j) ids[j] = angle[j].second;
+    return ids;
+  }
+};
+
+/// A polygon of the axis found in one tetrahedron: its corners named by the
+/// planes they lie on (so that the tetrahedra sharing a corner agree on it).
+struct CornerKey {
+  std::vector<index_t> key;  // [number of balls, balls..., boundary vertices...]
+  Vec at;
+  double radius;
+};
+
+struct KeyHash {
+  std::size_t operator()(const std::vector<index_t>& k) const {
+    std::size_t h = 1469598103934665603ull;
+    for (const index_t x : k) h = (h ^ static_cast<std::size_t>(x)) * 1099511628211ull;
+    return h;
+  }
+};
+
+/// The Voronoi faces of the boundary vertices inside one tetrahedron of the
+/// dual shape: a walk over the Voronoi cells that meet it, each cell the
+/// tetrahedron clipped by the bisectors of its Delaunay neighbours.
+class TetrahedronClipper {
+ public:
+  TetrahedronClipper(const std::vector<BoundaryVertex>& vertices,
+                     const std::vector<index_t>& offsets, const std::vector<index_t>& neighbours)
+      : bv_(vertices), offsets_(offsets), neighbours_(neighbours) {}
+
+  void run(const std::array<index_t, 4>& balls, const std::array<Vec, 4>& corners,
+           const std::array<double, 4>& radii, index_t seed,
+           std::vector<std::vector<CornerKey>>& polygons) {
+    std::vector<index_t> queue{seed}, seen{seed};
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const index_t v = queue[head];
+      Polytope cell = tetrahedron(corners, balls);
+      bool empty = false;
+      for (index_t j = offsets_[v]; j < offsets_[v + 1] && !empty; ++j) {
+        const index_t u = neighbours_[j];
+        const Vec& pv = bv_[v].at;
+        const Vec& pu = bv_[u].at;
+        const Vec normal = sub(pu, pv);
+        const double scale = std::sqrt(norm2(normal));
+        std::vector<double> value(cell.vertices.size());
+        bool cuts = false;
+        for (std::size_t k = 0; k < cell.vertices.size(); ++k) {
+          const PolyVertex& x = cell.vertices[k];
+          double dv, du;
+          if (x.ball >= 0) {
+            const int t = local(balls, x.ball);
+            dv = on_sphere_of(bv_[v], x.ball) ? radii[t] * radii[t] : norm2(sub(x.at, pv));
+            du = on_sphere_of(bv_[u], x.ball) ? radii[t] * radii[t] : norm2(sub(x.at, pu));
+            if (on_sphere_of(bv_[v], x.ball) && on_sphere_of(bv_[u], x.ball)) du = dv;
+          } else {
+            dv = norm2(sub(x.at, pv));
+            du = norm2(sub(x.at, pu));
+          }
+          double d = dv - du;
+          // Rounding noise of a point on the bisector: call it on it.
+          const double noise =
+              64 * DBL_EPSILON * scale * (std::sqrt(dv) + std::sqrt(du));
+          if (std::fabs(d) <= noise) d = 0;
+          value[k] = d;
+          if (d > 0) cuts = true;
+        }
+        if (!cuts) continue;
+        if (!cell.clip(value, u, {normal[0] / scale, normal[1] / scale, normal[2] / scale}))
+          empty = true;
+      }
+      if (empty) continue;
+      for (const PolyFace& f : cell.faces) {
+        if (f.label < 0) continue;
+        if (std::find(seen.begin(), seen.end(), f.label) == seen.end()) {
+          seen.push_back(f.label);
+          queue.push_back(f.label);
+        }
+        if (v > f.label) continue;
+        std::vector<CornerKey> polygon;
+        for (const int k : f.corners) polygon.push_back(corner_key(cell.vertices[k], balls, v));
+        polygons.push_back(std::move(polygon));
+      }
+    }
+  }
+
+ private:
+  static int local(const std::array<index_t, 4>& balls, index_t ball) {
+    for (int t = 0; t < 4; ++t)
+      if (balls[t] == ball) return t;
+    return 0;
+  }
+
+  static Polytope tetrahedron(const std::array<Vec, 4>& corners,
+                              const std::array<index_t, 4>& balls) {
+    Polytope p;
+    for (int t = 0; t < 4; ++t) {
+      PolyVertex v;
+      v.at = corners[t];
+      v.ball = balls[t];
+      for (int f = 0; f < 4; ++f)
+        if (f != t) v.planes.push_back(-1 - f);
+      p.vertices.push_back(std::move(v));
+    }
+    for (int f = 0; f < 4; ++f) {
+      PolyFace face{-1 - f, {}};
+      for (int t = 0; t < 4; ++t)
+        if (t != f) face.corners.push_back(t);
+      p.faces.push_back(std::move(face));
+    }
+    return p;
+  }
+
+  /// A corner's name: a ball when it is a vertex of the tetrahedron; otherwise
+  /// the balls of the tetrahedron's faces it lies on (an edge: 2, a facet: 3,
+  /// inside: none) and the boundary vertices whose bisectors it lies on.
+  CornerKey corner_key(const PolyVertex& x, const std::array<index_t, 4>& balls,
+                       index_t cell) const {
+    CornerKey out;
+    out.at = x.at;
+    if (x.ball >= 0) {
+      out.key = {1, x.ball};
+      out.radius = std::sqrt(norm2(sub(x.at, bv_[cell].at)));
+      return out;
+    }
+    std::array<int, 4> facets_on{0, 0, 0, 0};
+    int n_facets = 0;
+    std::vector<index_t> sites{cell};
+    for (const index_t p : x.planes) {
+      if (p < 0) {
+        facets_on[-1 - p] = 1;
+        ++n_facets;
+      } else {
+        sites.push_back(p);
+      }
+    }
+    std::vector<index_t> on;  // balls on every facet it lies on
+    if (n_facets > 0)
+      for (int t = 0; t < 4; ++t)
+        if (!facets_on[t]) on.push_back(balls[t]);
+    std::sort(on.begin(), on.end());
+    std::sort(sites.begin(), sites.end());
+    sites.erase(std::unique(sites.begin(), sites.end()), sites.end());
+    out.key.push_back(static_cast<index_t>(on.size()));
+    out.key.insert(out.key.end(), on.begin(), on.end());
+    out.key.insert(out.key.end(), sites.begin(), sites.end());
+    out.radius = std::sqrt(norm2(sub(x.at, bv_[cell].at)));
+    return out;
+  }
+
+  const std::vector<BoundaryVertex>& bv_;
+  const std::vector<index_t>& offsets_;
+  const std::vector<index_t>& neighbours_;
+};
+
+/// Collects the complex: corners merged by name, sides and fans.
+class Assembler {
+ public:
+  explicit Assembler(UnionMedialAxis& out) : out_(out) {}
+
+  index_t corner(const std::vector<index_t>& key, const Vec& at, double radius) {
+    const auto [it, fresh] = ids_.emplace(key, out_.points.rows);
+    if (fresh) {
+      out_.points.push_row({at[0], at[1], at[2]});
+      out_.radii.push_back(radius);
+    }
+    return it->second;
+  }
+
+  void polygon(std::vector<index_t> ids) {
+    // Corners merged by name may repeat (a sliver side): drop the repeats.
+    std::vector<index_t> clean;
+    for (const index_t id : ids)
+      if (std::find(clean.begin(), clean.end(), id) == clean.end()) clean.push_back(id);
+    if (clean.size() < 3) {
+      if (clean.size() == 2) bare_edge(clean[0], clean[1]);
+      return;
+    }
+    for (const index_t id : clean) out_.polygon_indices.push_back(id);
+    out_.polygon_offsets.push_back(static_cast<index_t>(out_.polygon_indices.size()));
+    for (std::size_t j = 0; j < clean.size(); ++j)
+    {
+      const index_t a = clean[j], b = clean[(j + 1) % clean.size()];
+      edge(a, b);
+      sides_.push_back(pair(a, b));
+    }
+    for (std::size_t j = 1; j + 1 < clean.size(); ++j) {
+      out_.triangles.push_row({clean[0], clean[j], clean[j + 1]});
+      if (j > 1) edge(clean[0], clean[j]);
+    }
+  }
+
+  void edge(index_t a, index_t b) { edges_.push_back(pair(a, b)); }
+  void bare_edge(index_t a, index_t b) {
+    edge(a, b);
+    sides_.push_back(pair(a, b));
+  }
+
+  void finish() {
+    std::sort(edges_.begin(), edges_.end());
+    edges_.erase(std::unique(edges_.begin(), edges_.end()), edges_.end());
+    std::sort(sides_.begin(), sides_.end());
+    sides_.erase(std::unique(sides_.begin(), sides_.end()), sides_.end());
+    for (const auto& e : edges_) out_.edges.push_row(e);
+    out_.n_sides = static_cast<index_t>(sides_.size());
+    out_.vertices.resize(static_cast<std::size_t>(out_.points.rows));
+    for (index_t k = 0; k < out_.points.rows; ++k) out_.vertices[k] = k;
+  }
+
+ private:
+  static std::array<index_t, 2> pair(index_t a, index_t b) {
+    return {std::min(a, b), std::max(a, b)};
+  }
+
+  UnionMedialAxis& out_;
+  std::unordered_map<std::vector<index_t>, index_t, KeyHash> ids_;
+  std::vector<std::array<index_t, 2>> edges_, sides_;
+};
+
+}  // namespace
+
+UnionMedialAxis union_medial_axis(const BallsView& balls) {
+  check_balls(balls);
+  UnionMedialAxis out;
+  out.polygon_offsets.push_back(0);
+  const index_t n = balls.n();
+  if (n == 0) return out;
+  const double* c = balls.centers.data;
+  const double* radii = balls.radii.data;
+
+  // Four weightless balls far outside, at the corners of a regular
+  // tetrahedron: the triangulation spans 3-D for any input, and their power
+  // planes lie beyond every ball, so the dual shape of the input is unchanged.
+  Vec lower{HUGE_VAL, HUGE_VAL, HUGE_VAL}, upper{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  double max_r = 0;
+  for (index_t i = 0; i < n; ++i) {
+    for (int a = 0; a < 3; ++a) {
+      lower[a] = std::min(lower[a], c[3 * i + a]);
+      upper[a] = std::max(upper[a], c[3 * i + a]);
+    }
+    max_r = std::max(max_r, radii[i]);
+  }
+  const double extent = std::sqrt(norm2(sub(upper, lower)));
+  double far = 8 * (extent + 2 * max_r);
+  if (!(far > 0)) far = 1;
+  std::vector<double> points(c, c + 3 * n);
+  std::vector<double> weights(static_cast<std::size_t>(n + 4), 0.0);
+  for (index_t i = 0; i < n; ++i) weights[i] = radii[i] * radii[i];
+  const int signs[4][3] = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
+  for (const auto& s : signs)
+    for (int a = 0; a < 3; ++a) points.push_back((lower[a] + upper[a]) / 2 + far * s[a]);
+  const PointsView all = points_view(points.data(), n + 4, 3);
+
+  const int threads = detail::triangulation_threads(n, 0);
+  return detail::with_triangulation_3<detail::Regular3, detail::Regular3Parallel>(
+      all, weights.data(), threads, [&](auto& rt) {
+        auto alpha = detail::alpha_complex_at_zero(rt, n + 4);
+        const SimplicialComplex& k = alpha.complex;
+        Assembler assembly(out);
+        const auto center = [&](index_t ball) {
+          return assembly.corner({1, ball}, {c[3 * ball], c[3 * ball + 1], c[3 * ball + 2]},
+                                 radii[ball]);
+        };
+
+        // Part 1: the simplices of K that are faces of nothing in K but not tetrahedra.
+        std::vector<std::array<index_t, 2>> edges_of_triangles;
+        for (index_t t = 0; t < k.triangles.rows; ++t) {
+          const index_t* r = k.triangles.row(t);
+          edges_of_triangles.push_back({r[0], r[1]});
+          edges_of_triangles.push_back({r[0], r[2]});
+          edges_of_triangles.push_back({r[1], r[2]});
+        }
+        std::sort(edges_of_triangles.begin(), edges_of_triangles.end());
+        std::vector<char> on_edge(static_cast<std::size_t>(n + 4), 0);
+        for (index_t e = 0; e < k.edges.rows; ++e) {
+          const index_t* r = k.edges.row(e);
+          on_edge[r[0]] = on_edge[r[1]] = 1;
+          if (!std::binary_search(edges_of_triangles.begin(), edges_of_triangles.end(),
+                                  std::array<index_t, 2>{r[0], r[1]}))
+            assembly.bare_edge(center(r[0]), center(r[1]));
+        }
+        for (const index_t v : k.vertices)
+          if (v < n && !on_edge[v]) center(v);
+        const auto& cells = alpha.cells;
+        for (std::size_t ci = 0; ci < cells.size(); ++ci)
+          for (int i = 0; i < 4; ++i) {
+            const auto nb = cells[ci]->neighbor(i);
+            const auto cn = static_cast<std::size_t>(nb->info());
+            if (!alpha.facet_in[4 * ci + i] || cn < ci || alpha.cell_in[ci] || alpha.cell_in[cn])
+              continue;
+            assembly.polygon({center(cells[ci]->vertex((i + 1) & 3)->info()),
+                              center(cells[ci]->vertex((i + 2) & 3)->info()),
+                              center(cells[ci]->vertex((i + 3) & 3)->info())});
+          }
+
+        // Part 2: the Voronoi diagram of the boundary vertices inside K's tetrahedra.
+        std::vector<index_t> tets;
+        for (std::size_t ci = 0; ci < cells.size(); ++ci)
+          if (alpha.cell_in[ci]) tets.push_back(static_cast<index_t>(ci));
+        if (!tets.empty()) {
+          std::vector<BoundaryVertex> bv =
+              boundary_vertices(rt, cells, alpha.facet_in, points.data(), weights.data());
+          detail::Delaunay3 dt;
+          std::vector<std::pair<detail::Kernel::Point_3, index_t>> sites;
+          sites.reserve(bv.size());
+          for (std::size_t j = 0; j < bv.size(); ++j)
+            sites.push_back({{bv[j].at[0], bv[j].at[1], bv[j].at[2]}, static_cast<index_t>(j)});
+          dt.insert(sites.begin(), sites.end());
+          // Delaunay neighbours per boundary vertex (a repeated point: its twin's).
+          std::vector<index_t> offsets(bv.size() + 1, 0), neighbours;
+          std::vector<std::vector<index_t>> adjacent(bv.size());
+          for (auto v : dt.finite_vertex_handles()) {
+            std::vector<typename detail::Delaunay3::Vertex_handle> around;
+            dt.finite_adjacent_vertices(v, std::back_inserter(around));
+            for (auto u : around) adjacent[v->info()].push_back(u->info());
+          }
+          for (std::size_t j = 0; j < bv.size(); ++j) {
+            neighbours.insert(neighbours.end(), adjacent[j].begin(), adjacent[j].end());
+            offsets[j + 1] = static_cast<index_t>(neighbours.size());
+          }
+          // Seeds (the site nearest each tetrahedron's centroid), in the cells' order.
+          std::vector<index_t> seeds(tets.size());
+          typename detail::Delaunay3::Vertex_handle hint;
+          std::vector<std::array<index_t, 4>> tet_balls(tets.size());
+          std::vector<std::array<Vec, 4>> tet_corners(tets.size());
+          std::vector<std::array<double, 4>> tet_radii(tets.size());
+          for (std::size_t t = 0; t < tets.size(); ++t) {
+            const auto cell = cells[tets[t]];
+            Vec mean{0, 0, 0};
+            for (int j = 0; j < 4; ++j) {
+              const index_t b = cell->vertex(j)->info();
+              tet_balls[t][j] = b;
+              tet_corners[t][j] = {c[3 * b], c[3 * b + 1], c[3 * b + 2]};
+              tet_radii[t][j] = radii[b];
+              for (int a = 0; a < 3; ++a) mean[a] += tet_corners[t][j][a] / 4;
+            }
+            hint = dt.nearest_vertex({mean[0], mean[1], mean[2]},
+                                    hint == nullptr ? typename detail::Delaunay3::Cell_handle()
+                                                    : hint->cell());
+            seeds[t] = hint->info();
+          }
+          const auto n_tets = static_cast<index_t>(tets.size());
+          const int workers = detail::worker_count(n_tets, index_t{1} << 10);
+          std::vector<std::vector<std::vector<CornerKey>>> found(static_cast<std::size_t>(workers));
+          detail::parallel_for(n_tets, workers, [&](int w, index_t begin, index_t end) {
+            const detail::CancelPoll cancel;
+            TetrahedronClipper clipper(bv, offsets, neighbours);
+            for (index_t t = begin; t < end; ++t) {
+              cancel.every(t - begin);
+              clipper.run(tet_balls[t], tet_corners[t], tet_radii[t], seeds[t], found[w]);
+            }
+          });
+          detail::check_cancelled();
+          for (const auto& part : found)
+            for (const auto& polygon : part) {
+              std::vector<index_t> ids;
+              for (const CornerKey& corner : polygon)
+                ids.push_back(corner.key[0] == 1 && corner.key.size() == 2
+                                  ? center(corner.key[1])
+                                  : assembly.corner(corner.key, corner.at, corner.radius));
+              assembly.polygon(std::move(ids));
+            }
+        }
+        assembly.finish();
+        return std::move(out);
+      });
+}
+
+}  // namespace shapequery
