@@ -7,11 +7,13 @@
 #include <cstring>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
 #include "detail/alpha_complex.hpp"
 #include "detail/delaunay_triangulation.hpp"
+#include "detail/disjoint_sets.hpp"
 #include "detail/power_vertex.hpp"
 #include "detail/regular_triangulation.hpp"
 #include "shapequery/error.hpp"
@@ -21,6 +23,15 @@ namespace shapequery {
 namespace {
 
 using Vec = std::array<double, 3>;
+
+/// Boundary vertices closer than this fraction of the union's size are one point
+/// (rounding apart: each is computed from the power point of a triangle, h and
+/// the power vertices around it, to about 1e-13 of the size on polar balls).
+constexpr double coincident = 1e-9;
+/// A corner this close to a bisector, as a fraction of the union's size, is on it.
+constexpr double on_plane = 1e-12;
+/// Corners of the axis closer than this fraction of the union's size are one.
+constexpr double merge_distance = 1e-8;
 
 Vec sub(const Vec& a, const Vec& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
@@ -35,14 +46,43 @@ Vec vec(const P& p) {
 }
 
 /// A vertex of the boundary of the union: a point on the spheres of `balls`
-/// (a triangle of the dual shape) inside no ball.
+/// (three, or more where more spheres pass through one point) inside no ball.
 struct BoundaryVertex {
   Vec at;
-  std::array<index_t, 3> balls;
+  std::vector<index_t> balls;  // ascending
 };
 
 bool on_sphere_of(const BoundaryVertex& v, index_t ball) {
-  return v.balls[0] == ball || v.balls[1] == ball || v.balls[2] == ball;
+  return std::binary_search(v.balls.begin(), v.balls.end(), ball);
+}
+
+/// One vertex for the copies of a point found from several triangles: the polar
+/// balls of a sample all pass through it, so each sample is the vertex of many
+/// triangles' power edges, computed apart to within rounding (`tolerance`).
+std::vector<BoundaryVertex> merge_coincident(std::vector<BoundaryVertex> found, double tolerance) {
+  std::sort(found.begin(), found.end(),
+            [](const BoundaryVertex& a, const BoundaryVertex& b) { return a.at[0] < b.at[0]; });
+  const auto n = static_cast<index_t>(found.size());
+  detail::DisjointSets groups(n);
+  for (index_t i = 0; i < n; ++i)
+    for (index_t j = i + 1; j < n && found[j].at[0] - found[i].at[0] <= tolerance; ++j)
+      if (norm2(sub(found[j].at, found[i].at)) <= tolerance * tolerance) groups.unite(i, j);
+  std::vector<index_t> slot(static_cast<std::size_t>(n), -1);
+  std::vector<BoundaryVertex> out;
+  for (index_t i = 0; i < n; ++i) {
+    const index_t root = groups.find(i);
+    if (slot[root] < 0) {
+      slot[root] = static_cast<index_t>(out.size());
+      out.push_back({found[root].at, {}});
+    }
+    auto& balls = out[slot[root]].balls;
+    balls.insert(balls.end(), found[i].balls.begin(), found[i].balls.end());
+  }
+  for (auto& v : out) {
+    std::sort(v.balls.begin(), v.balls.end());
+    v.balls.erase(std::unique(v.balls.begin(), v.balls.end()), v.balls.end());
+  }
+  return out;
 }
 
 /// Where the power edge of each triangle of the dual shape leaves the union:
@@ -104,7 +144,8 @@ std::vector<BoundaryVertex> boundary_vertices(const Tr& tr, const std::vector<Ce
            c->vertex((i + 3) & 3)->info()});
       for (const double s : {-h, h})
         if (s >= lo && s <= hi)
-          out.push_back({{o[0] + s * n[0], o[1] + s * n[1], o[2] + s * n[2]}, balls});
+          out.push_back({{o[0] + s * n[0], o[1] + s * n[1], o[2] + s * n[2]},
+                         {balls.begin(), balls.end()}});
     }
   }
   return out;
@@ -140,7 +181,19 @@ struct Polytope {
       if (value[k] <= 0) any_in = true;
     }
     if (!any_in) return false;
-    if (!any_out) return true;
+    if (!any_out) {
+      // The plane may hold a whole face (a bisector through three centres on the
+      // spheres of both sites): that face is then a piece of their Voronoi face too.
+      for (std::size_t f = 0, m = faces.size(); f < m; ++f) {
+        const auto& corners = faces[f].corners;
+        if (std::all_of(corners.begin(), corners.end(), [&](int k) { return value[k] == 0; })) {
+          for (const int k : corners) vertices[k].planes.push_back(label);
+          faces.push_back({label, corners});
+          break;
+        }
+      }
+      return true;
+    }
     std::vector<int> on_plane;
     for (int k = 0; k < n_old; ++k)
       if (value[k] == 0) {
@@ -241,50 +294,56 @@ struct KeyHash {
 class TetrahedronClipper {
  public:
   TetrahedronClipper(const std::vector<BoundaryVertex>& vertices,
-                     const std::vector<index_t>& offsets, const std::vector<index_t>& neighbours)
-      : bv_(vertices), offsets_(offsets), neighbours_(neighbours) {}
+                     const std::vector<index_t>& offsets, const std::vector<index_t>& neighbours,
+                     double size)
+      : bv_(vertices), offsets_(offsets), neighbours_(neighbours), size_(size) {}
 
   void run(const std::array<index_t, 4>& balls, const std::array<Vec, 4>& corners,
            const std::array<double, 4>& radii, index_t seed,
            std::vector<std::vector<CornerKey>>& polygons) {
     std::vector<index_t> queue{seed}, seen{seed};
+    std::vector<double> value;
     for (std::size_t head = 0; head < queue.size(); ++head) {
       const index_t v = queue[head];
       Polytope cell = tetrahedron(corners, balls);
       bool empty = false;
       for (index_t j = offsets_[v]; j < offsets_[v + 1] && !empty; ++j) {
         const index_t u = neighbours_[j];
-        const Vec& pv = bv_[v].at;
-        const Vec& pu = bv_[u].at;
-        const Vec normal = sub(pu, pv);
+        if (!side_values(cell, balls, radii, v, u, value)) continue;
+        const Vec normal = sub(bv_[u].at, bv_[v].at);
         const double scale = std::sqrt(norm2(normal));
-        std::vector<double> value(cell.vertices.size());
-        bool cuts = false;
-        for (std::size_t k = 0; k < cell.vertices.size(); ++k) {
-          const PolyVertex& x = cell.vertices[k];
-          double dv, du;
-          if (x.ball >= 0) {
-            const int t = local(balls, x.ball);
-            dv = on_sphere_of(bv_[v], x.ball) ? radii[t] * radii[t] : norm2(sub(x.at, pv));
-            du = on_sphere_of(bv_[u], x.ball) ? radii[t] * radii[t] : norm2(sub(x.at, pu));
-            if (on_sphere_of(bv_[v], x.ball) && on_sphere_of(bv_[u], x.ball)) du = dv;
-          } else {
-            dv = norm2(sub(x.at, pv));
-            du = norm2(sub(x.at, pu));
-          }
-          double d = dv - du;
-          // Rounding noise of a point on the bisector: call it on it.
-          const double noise =
-              64 * DBL_EPSILON * scale * (std::sqrt(dv) + std::sqrt(du));
-          if (std::fabs(d) <= noise) d = 0;
-          value[k] = d;
-          if (d > 0) cuts = true;
-        }
-        if (!cuts) continue;
         if (!cell.clip(value, u, {normal[0] / scale, normal[1] / scale, normal[2] / scale}))
           empty = true;
       }
       if (empty) continue;
+      // The cell's corners and sides on a bisector that leaves no face in the
+      // tetrahedron (its faces lie outside, the tetrahedron touches them along an
+      // edge or at a corner) are pieces of the axis of lower dimension.
+      for (index_t j = offsets_[v]; j < offsets_[v + 1]; ++j) {
+        const index_t u = neighbours_[j];
+        side_values(cell, balls, radii, v, u, value);
+        for (std::size_t k = 0; k < cell.vertices.size(); ++k) {
+          auto& planes = cell.vertices[k].planes;
+          if (value[k] == 0 && std::find(planes.begin(), planes.end(), u) == planes.end())
+            planes.push_back(u);
+        }
+      }
+      for (std::size_t k = 0; k < cell.vertices.size(); ++k)
+        for (const index_t p : cell.vertices[k].planes)
+          if (p >= 0) {
+            polygons.push_back({corner_key(cell.vertices[k], balls, v)});
+            break;
+          }
+      for (const PolyFace& f : cell.faces)
+        for (std::size_t j = 0; j < f.corners.size(); ++j) {
+          const PolyVertex& a = cell.vertices[f.corners[j]];
+          const PolyVertex& b = cell.vertices[f.corners[(j + 1) % f.corners.size()]];
+          if (f.corners[j] > f.corners[(j + 1) % f.corners.size()]) continue;
+          const bool shared = std::any_of(a.planes.begin(), a.planes.end(), [&](index_t p) {
+            return p >= 0 && std::find(b.planes.begin(), b.planes.end(), p) != b.planes.end();
+          });
+          if (shared) polygons.push_back({corner_key(a, balls, v), corner_key(b, balls, v)});
+        }
       for (const PolyFace& f : cell.faces) {
         if (f.label < 0) continue;
         if (std::find(seen.begin(), seen.end(), f.label) == seen.end()) {
@@ -300,6 +359,37 @@ class TetrahedronClipper {
   }
 
  private:
+  /// The side of every corner of `cell` from the bisector of sites v and u
+  /// (|x - v|^2 - |x - u|^2, exactly 0 for a centre on both sites' spheres, and
+  /// within rounding of the construction, ~1e-13 of the size, called 0 too).
+  /// Returns whether any is > 0 (the plane cuts the cell).
+  bool side_values(const Polytope& cell, const std::array<index_t, 4>& balls,
+                   const std::array<double, 4>& radii, index_t v, index_t u,
+                   std::vector<double>& value) const {
+    const Vec& pv = bv_[v].at;
+    const Vec& pu = bv_[u].at;
+    const double noise = on_plane * std::sqrt(norm2(sub(pu, pv))) * size_;
+    value.resize(cell.vertices.size());
+    bool cuts = false;
+    for (std::size_t k = 0; k < cell.vertices.size(); ++k) {
+      const PolyVertex& x = cell.vertices[k];
+      double d;
+      if (x.ball >= 0 && on_sphere_of(bv_[v], x.ball) && on_sphere_of(bv_[u], x.ball)) {
+        d = 0;
+      } else if (x.ball >= 0) {
+        const double r2 = radii[local(balls, x.ball)] * radii[local(balls, x.ball)];
+        d = (on_sphere_of(bv_[v], x.ball) ? r2 : norm2(sub(x.at, pv))) -
+            (on_sphere_of(bv_[u], x.ball) ? r2 : norm2(sub(x.at, pu)));
+      } else {
+        d = norm2(sub(x.at, pv)) - norm2(sub(x.at, pu));
+      }
+      if (std::fabs(d) <= noise) d = 0;
+      value[k] = d;
+      if (d > 0) cuts = true;
+    }
+    return cuts;
+  }
+
   static int local(const std::array<index_t, 4>& balls, index_t ball) {
     for (int t = 0; t < 4; ++t)
       if (balls[t] == ball) return t;
@@ -366,58 +456,80 @@ class TetrahedronClipper {
   const std::vector<BoundaryVertex>& bv_;
   const std::vector<index_t>& offsets_;
   const std::vector<index_t>& neighbours_;
+  double size_;
 };
 
-/// Collects the complex: corners merged by name, sides and fans.
+/// Collects the complex: corners merged by name, then by position (a corner named
+/// differently from two cells: one that lies on more planes than it needs, such as
+/// a Voronoi vertex on a facet), polygons once each, their sides and fans.
 class Assembler {
  public:
   explicit Assembler(UnionMedialAxis& out) : out_(out) {}
 
   index_t corner(const std::vector<index_t>& key, const Vec& at, double radius) {
-    const auto [it, fresh] = ids_.emplace(key, out_.points.rows);
+    const auto [it, fresh] = ids_.emplace(key, static_cast<index_t>(at_.size()));
     if (fresh) {
-      out_.points.push_row({at[0], at[1], at[2]});
-      out_.radii.push_back(radius);
+      at_.push_back(at);
+      radius_.push_back(radius);
     }
     return it->second;
   }
 
-  void polygon(std::vector<index_t> ids) {
-    // Corners merged by name may repeat (a sliver side): drop the repeats.
-    std::vector<index_t> clean;
-    for (const index_t id : ids)
-      if (std::find(clean.begin(), clean.end(), id) == clean.end()) clean.push_back(id);
-    if (clean.size() < 3) {
-      if (clean.size() == 2) bare_edge(clean[0], clean[1]);
-      return;
-    }
-    for (const index_t id : clean) out_.polygon_indices.push_back(id);
-    out_.polygon_offsets.push_back(static_cast<index_t>(out_.polygon_indices.size()));
-    for (std::size_t j = 0; j < clean.size(); ++j)
-    {
-      const index_t a = clean[j], b = clean[(j + 1) % clean.size()];
-      edge(a, b);
-      sides_.push_back(pair(a, b));
-    }
-    for (std::size_t j = 1; j + 1 < clean.size(); ++j) {
-      out_.triangles.push_row({clean[0], clean[j], clean[j + 1]});
-      if (j > 1) edge(clean[0], clean[j]);
-    }
-  }
+  void polygon(std::vector<index_t> ids) { polygons_.push_back(std::move(ids)); }
+  void bare_edge(index_t a, index_t b) { bare_.push_back(pair(a, b)); }
 
-  void edge(index_t a, index_t b) { edges_.push_back(pair(a, b)); }
-  void bare_edge(index_t a, index_t b) {
-    edge(a, b);
-    sides_.push_back(pair(a, b));
-  }
-
-  void finish() {
-    std::sort(edges_.begin(), edges_.end());
-    edges_.erase(std::unique(edges_.begin(), edges_.end()), edges_.end());
-    std::sort(sides_.begin(), sides_.end());
-    sides_.erase(std::unique(sides_.begin(), sides_.end()), sides_.end());
-    for (const auto& e : edges_) out_.edges.push_row(e);
-    out_.n_sides = static_cast<index_t>(sides_.size());
+  /// Merges the corners closer than `tolerance`, then writes the complex.
+  void finish(double tolerance) {
+    const auto n = static_cast<index_t>(at_.size());
+    std::vector<index_t> order(static_cast<std::size_t>(n));
+    for (index_t k = 0; k < n; ++k) order[k] = k;
+    std::sort(order.begin(), order.end(), [&](index_t a, index_t b) { return at_[a][0] < at_[b][0]; });
+    detail::DisjointSets groups(n);
+    for (index_t i = 0; i < n; ++i)
+      for (index_t j = i + 1; j < n && at_[order[j]][0] - at_[order[i]][0] <= tolerance; ++j)
+        if (norm2(sub(at_[order[j]], at_[order[i]])) <= tolerance * tolerance)
+          groups.unite(order[i], order[j]);
+    std::vector<index_t> id(static_cast<std::size_t>(n), -1);
+    for (index_t k = 0; k < n; ++k) {
+      const index_t root = groups.find(k);
+      if (id[root] < 0) {
+        id[root] = out_.points.rows;
+        out_.points.push_row({at_[root][0], at_[root][1], at_[root][2]});
+        out_.radii.push_back(radius_[root]);
+      }
+      id[k] = id[root];
+    }
+    std::unordered_set<std::vector<index_t>, KeyHash> seen;
+    std::vector<std::array<index_t, 2>> edges, sides;
+    for (const auto& raw : polygons_) {
+      // Merged corners may repeat (a sliver side): drop the repeats, and the
+      // polygons left with fewer than three corners (slivers).
+      std::vector<index_t> clean;
+      for (const index_t k : raw)
+        if (std::find(clean.begin(), clean.end(), id[k]) == clean.end()) clean.push_back(id[k]);
+      if (clean.size() < 3) continue;
+      // A Voronoi face on a facet shared by two tetrahedra comes from both: keep one.
+      std::vector<index_t> corners = clean;
+      std::sort(corners.begin(), corners.end());
+      if (!seen.insert(std::move(corners)).second) continue;
+      out_.polygon_indices.insert(out_.polygon_indices.end(), clean.begin(), clean.end());
+      out_.polygon_offsets.push_back(static_cast<index_t>(out_.polygon_indices.size()));
+      for (std::size_t j = 0; j < clean.size(); ++j)
+        sides.push_back(pair(clean[j], clean[(j + 1) % clean.size()]));
+      for (std::size_t j = 1; j + 1 < clean.size(); ++j) {
+        out_.triangles.push_row({clean[0], clean[j], clean[j + 1]});
+        if (j > 1) edges.push_back(pair(clean[0], clean[j]));
+      }
+    }
+    for (const auto& e : bare_)
+      if (id[e[0]] != id[e[1]]) sides.push_back(pair(id[e[0]], id[e[1]]));
+    std::sort(sides.begin(), sides.end());
+    sides.erase(std::unique(sides.begin(), sides.end()), sides.end());
+    out_.n_sides = static_cast<index_t>(sides.size());
+    edges.insert(edges.end(), sides.begin(), sides.end());
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    for (const auto& e : edges) out_.edges.push_row(e);
     out_.vertices.resize(static_cast<std::size_t>(out_.points.rows));
     for (index_t k = 0; k < out_.points.rows; ++k) out_.vertices[k] = k;
   }
@@ -429,7 +541,10 @@ class Assembler {
 
   UnionMedialAxis& out_;
   std::unordered_map<std::vector<index_t>, index_t, KeyHash> ids_;
-  std::vector<std::array<index_t, 2>> edges_, sides_;
+  std::vector<Vec> at_;
+  std::vector<double> radius_;
+  std::vector<std::vector<index_t>> polygons_;
+  std::vector<std::array<index_t, 2>> bare_;
 };
 
 }  // namespace
@@ -513,8 +628,9 @@ UnionMedialAxis union_medial_axis(const BallsView& balls) {
         for (std::size_t ci = 0; ci < cells.size(); ++ci)
           if (alpha.cell_in[ci]) tets.push_back(static_cast<index_t>(ci));
         if (!tets.empty()) {
-          std::vector<BoundaryVertex> bv =
-              boundary_vertices(rt, cells, alpha.facet_in, points.data(), weights.data());
+          const std::vector<BoundaryVertex> bv = merge_coincident(
+              boundary_vertices(rt, cells, alpha.facet_in, points.data(), weights.data()),
+              coincident * (extent + 2 * max_r));
           detail::Delaunay3 dt;
           std::vector<std::pair<detail::Kernel::Point_3, index_t>> sites;
           sites.reserve(bv.size());
@@ -559,7 +675,7 @@ UnionMedialAxis union_medial_axis(const BallsView& balls) {
           std::vector<std::vector<std::vector<CornerKey>>> found(static_cast<std::size_t>(workers));
           detail::parallel_for(n_tets, workers, [&](int w, index_t begin, index_t end) {
             const detail::CancelPoll cancel;
-            TetrahedronClipper clipper(bv, offsets, neighbours);
+            TetrahedronClipper clipper(bv, offsets, neighbours, extent + 2 * max_r);
             for (index_t t = begin; t < end; ++t) {
               cancel.every(t - begin);
               clipper.run(tet_balls[t], tet_corners[t], tet_radii[t], seeds[t], found[w]);
@@ -573,10 +689,11 @@ UnionMedialAxis union_medial_axis(const BallsView& balls) {
                 ids.push_back(corner.key[0] == 1 && corner.key.size() == 2
                                   ? center(corner.key[1])
                                   : assembly.corner(corner.key, corner.at, corner.radius));
-              assembly.polygon(std::move(ids));
+              if (ids.size() == 2) assembly.bare_edge(ids[0], ids[1]);
+              else if (ids.size() > 2) assembly.polygon(std::move(ids));
             }
         }
-        assembly.finish();
+        assembly.finish(merge_distance * (extent + 2 * max_r));
         return std::move(out);
       });
 }

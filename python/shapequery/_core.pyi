@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AxisAlignedBox', 'Ball', 'BoundaryRule', 'BoxMethod', 'Centroid', 'CentroidMethod', 'Circle', 'ClippedCells', 'Closure', 'ConvexDecomposition', 'ConvexHull', 'Cylinder', 'HullMethod', 'InsideMethod', 'MassProperties', 'MassPropertiesResult', 'NormalWeighting', 'OrientedBox', 'Poles', 'PowerCrust', 'PowerDiagram', 'SimplicialComplex', 'SphereMethod', 'SurfaceSamples', 'Topology', 'Triangulation', 'UnionBoundaryDistance', 'UnionVolume', 'UnionVolumeMethod', 'VertexArea', 'aabb', 'angle_deficits', 'bounding_cylinder', 'bounding_sphere', 'centroid', 'check_mesh', 'contains', 'convex_decomposition', 'convex_hull', 'delaunay', 'dual_shape', 'face_areas', 'face_normals', 'freeze', 'gaussian_curvature', 'in_convex_hull', 'locate', 'mass_properties', 'minimal_enclosing_ball', 'minimal_enclosing_ball_of_balls', 'minimal_enclosing_circle', 'oriented_bounding_box', 'poles', 'power_crust', 'power_diagram', 'regular_triangulation', 'sample_surface', 'topology', 'union_boundary_distance', 'union_distance', 'union_volume', 'vertex_areas', 'vertex_normals', 'voronoi', 'winding_number']
+__all__: list[str] = ['AxisAlignedBox', 'Ball', 'BoundaryRule', 'BoxMethod', 'Centroid', 'CentroidMethod', 'Circle', 'ClippedCells', 'Closure', 'ConvexDecomposition', 'ConvexHull', 'Cylinder', 'HullMethod', 'InsideMethod', 'MassProperties', 'MassPropertiesResult', 'NormalWeighting', 'OrientedBox', 'Poles', 'PowerCrust', 'PowerDiagram', 'SimplicialComplex', 'SphereMethod', 'SurfaceSamples', 'Topology', 'Triangulation', 'UnionBoundaryDistance', 'UnionMedialAxis', 'UnionVolume', 'UnionVolumeMethod', 'VertexArea', 'aabb', 'angle_deficits', 'bounding_cylinder', 'bounding_sphere', 'centroid', 'check_mesh', 'contains', 'convex_decomposition', 'convex_hull', 'delaunay', 'dual_shape', 'face_areas', 'face_normals', 'freeze', 'gaussian_curvature', 'in_convex_hull', 'locate', 'mass_properties', 'minimal_enclosing_ball', 'minimal_enclosing_ball_of_balls', 'minimal_enclosing_circle', 'oriented_bounding_box', 'poles', 'power_crust', 'power_diagram', 'regular_triangulation', 'sample_surface', 'topology', 'union_boundary_distance', 'union_distance', 'union_medial_axis', 'union_volume', 'vertex_areas', 'vertex_normals', 'voronoi', 'winding_number']
 class AxisAlignedBox:
     @property
     def lower(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -383,6 +383,31 @@ class UnionBoundaryDistance:
         ...
     @property
     def points(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+class UnionMedialAxis:
+    @property
+    def edges(self) -> numpy.typing.NDArray[numpy.int64]:
+        ...
+    @property
+    def n_sides(self) -> int:
+        ...
+    @property
+    def points(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def polygon_indices(self) -> numpy.typing.NDArray[numpy.int64]:
+        ...
+    @property
+    def polygon_offsets(self) -> numpy.typing.NDArray[numpy.int64]:
+        ...
+    @property
+    def radii(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def triangles(self) -> numpy.typing.NDArray[numpy.int64]:
+        ...
+    @property
+    def vertices(self) -> numpy.typing.NDArray[numpy.int64]:
         ...
 class NormalWeighting:
     """
@@ -920,6 +945,8 @@ def topology(vertices: numpy.typing.NDArray[numpy.float64], offsets: numpy.typin
 def union_boundary_distance(centers: numpy.typing.NDArray[numpy.float64], radii: numpy.typing.NDArray[numpy.float64], samples: numpy.typing.NDArray[numpy.float64], per_ball: typing.SupportsInt | typing.SupportsIndex, seed: typing.SupportsInt | typing.SupportsIndex) -> UnionBoundaryDistance:
     ...
 def union_distance(centers: numpy.typing.NDArray[numpy.float64], radii: numpy.typing.NDArray[numpy.float64], points: numpy.typing.NDArray[numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
+    ...
+def union_medial_axis(centers: numpy.typing.NDArray[numpy.float64], radii: numpy.typing.NDArray[numpy.float64]) -> UnionMedialAxis:
     ...
 def union_volume(centers: numpy.typing.NDArray[numpy.float64], radii: numpy.typing.NDArray[numpy.float64], method: UnionVolumeMethod, samples: typing.SupportsInt | typing.SupportsIndex, seed: typing.SupportsInt | typing.SupportsIndex, threads: typing.SupportsInt | typing.SupportsIndex) -> UnionVolume:
     ...

@@ -103,7 +103,7 @@ class UnionMedialAxis(SimplicialComplex):
     --------
     >>> import numpy as np, shapequery as sq
     >>> m = sq.union_medial_axis([[0, 0, 0], [1, 0, 0]], [1.0, 1.0])
-    >>> m.points[m.edges[0]].tolist(), m.radii.tolist()   # the segment of the centres
+    >>> sorted(m.points[m.edges[0]].tolist()), m.radii.tolist()   # the segment of the centres
     ([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]], [1.0, 1.0])
     >>> m.n_polygons, m.euler_characteristic
     (0, 1)

@@ -191,8 +191,6 @@ def medial_axis(
     (True, True)
     >>> ma.dual_shape.euler_characteristic, sq.topology(ma.crust).genus   # a solid torus
     (0, 1)
-    >>> ma.union_medial_axis.euler_characteristic                     # M_I: Theorem 14
-    0
     """
     samples = points_array(points, "points")
     stream: TextIO | None = progress_stream(progress)

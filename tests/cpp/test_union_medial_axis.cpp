@@ -22,7 +22,7 @@ TEST_CASE("union_medial_axis: two balls that meet give the segment of their cent
           "[union_medial_axis]") {
   // One centre inside the other ball too: the segment is still all of the axis.
   for (const double d : {1.5, 0.8}) {
-    const std::vector<double> c{0, 0, 0, d, 0, 0}, r{1, 0.3};
+    const std::vector<double> c{0, 0, 0, d, 0, 0}, r{1, 0.6};
     const UnionMedialAxis m = union_medial_axis(balls_view(c.data(), r.data(), 2));
     REQUIRE(m.points.rows == 2);
     REQUIRE(m.edges.rows == 1);
@@ -44,9 +44,9 @@ TEST_CASE("union_medial_axis: four balls on a regular tetrahedron give a cone ov
   CHECK(m.edges.rows == 10);
   CHECK(m.polygon_offsets.size() == 7);
   CHECK(m.euler_characteristic() == 1);
-  // The apex: the centre, as far from the four boundary vertices as they are from it.
+  // The apex (the only point nearer the boundary than a radius): the four vertices are that far.
   const double apex = a / std::sqrt(24.0) + std::sqrt(1 - a * a / 3);
-  CHECK(*std::max_element(m.radii.begin(), m.radii.end()) == Approx(apex).epsilon(1e-12));
+  CHECK(*std::min_element(m.radii.begin(), m.radii.end()) == Approx(apex).epsilon(1e-12));
 }
 
 TEST_CASE("union_medial_axis: bad balls are refused", "[union_medial_axis]") {

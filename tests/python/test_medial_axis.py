@@ -98,7 +98,8 @@ def test_summary(sphere) -> None:
 
 
 def test_timings(sphere) -> None:
-    assert list(sphere.timings) == ["poles", "power_crust", "inner_balls", "dual_shape"]
+    assert list(sphere.timings) == ["poles", "power_crust", "inner_balls", "dual_shape",
+                                    "union_medial_axis"]
     assert all(t >= 0 for t in sphere.timings.values())
 
 
@@ -117,7 +118,8 @@ def test_mesh_labels_agree_with_the_power_crust(name: str) -> None:
 
 def test_save_writes_files_that_read_back(sphere, tmp_path) -> None:
     paths = sphere.save(tmp_path / "out")
-    assert sorted(paths) == ["crust", "dual_shape", "inner_balls", "poles", "power_shape"]
+    assert sorted(paths) == ["crust", "dual_shape", "inner_balls", "poles", "power_shape",
+                             "union_medial_axis"]
     assert all(os.path.isfile(p) for p in paths.values())
     np.testing.assert_array_equal(sq.load(paths["inner_balls"]).vertices, sphere.inner_balls.centers)
     np.testing.assert_array_equal(sq.load(paths["poles"]).vertices, sphere.poles.centers)
@@ -128,6 +130,7 @@ def test_save_writes_files_that_read_back(sphere, tmp_path) -> None:
     for prop in (b"radius", b"char label", b"confidence", b"uchar from_box"):
         assert prop in header
     assert sq.load(paths["dual_shape"]).n_faces == len(sphere.dual_shape.triangles)
+    assert sq.load(paths["union_medial_axis"]).n_faces == len(sphere.union_medial_axis.triangles)
 
 
 def test_progress_lines(monkeypatch) -> None:
@@ -135,7 +138,8 @@ def test_progress_lines(monkeypatch) -> None:
     stream = io.StringIO()
     sq.medial_axis(sphere_samples(3000), progress=stream)
     text = stream.getvalue()
-    for stage in ("[1/4] poles", "[2/4] power_crust", "[4/4] dual_shape"):
+    for stage in ("[1/5] poles", "[2/5] power_crust", "[4/5] dual_shape",
+                  "[5/5] union_medial_axis"):
         assert stage in text
     assert "done in" in text
     monkeypatch.setattr(medial_axis_module, "PROGRESS_AFTER", 1.0)
@@ -173,7 +177,7 @@ def test_cli_on_a_point_file(tmp_path) -> None:
     assert result.returncode == 0, result.stderr
     assert re.search(r"^samples +3000$", result.stdout, re.M)
     assert "genus 1" in result.stdout and "closed True" in result.stdout
-    for name in ("inner_balls", "poles", "power_shape", "dual_shape", "crust"):
+    for name in ("inner_balls", "poles", "power_shape", "dual_shape", "union_medial_axis", "crust"):
         assert (tmp_path / "out" / f"{name}.ply").is_file()
     expected = sq.medial_axis(points)  # the same numbers as the API
     assert len(sq.load(tmp_path / "out" / "inner_balls.ply").vertices) == len(expected.inner_balls)
