@@ -48,9 +48,9 @@ ENTRY_POINTS = {
 }
 
 #: entry points whose answer for empty input is documented (no balls: volume 0,
-#: distance +inf; no points: no distances)
+#: distance +inf; no points: no distances; no balls: an empty medial axis)
 EMPTY_ALLOWED = {"in_convex_hull[queries]", "union_volume", "union_distance[centers]",
-                 "union_distance[points]"}
+                 "union_distance[points]", "union_medial_axis"}
 
 
 @pytest.mark.parametrize("name", ENTRY_POINTS)
