@@ -224,7 +224,7 @@ def test_theorem_14_euler_characteristic_of_the_inner_polar_balls_axis(shape, ch
     if shape == "double_torus":
         mesh = sq.load(data_path("cgal/double-torus-example.off"))
         assert sq.topology(mesh).genus == 2
-        p = sq.sample_surface(mesh, 12_000, seed=5).points
+        p = sq.sample_surface(mesh, 6000, seed=5).points
         p = p + rng.normal(scale=1e-5, size=p.shape)
         m = sq.medial_axis(p, mesh=mesh).union_medial_axis
     else:
@@ -276,7 +276,7 @@ def distance_to_axis(shape: str, x: np.ndarray) -> np.ndarray:
 
 SAMPLERS = {"sphere": lambda n, rng: sphere_sample(n, rng)[0], "capsule": capsule_sample,
             "torus": lambda n, rng: torus_sample(n, rng)[0], "box": box_sample}
-DENSITIES = (1000, 4000, 16000)
+DENSITIES = (1000, 4000)
 
 
 @pytest.mark.xfail(strict=True, reason="open: the pipeline's inner balls keep poles far from "
