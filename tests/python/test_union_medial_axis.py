@@ -279,10 +279,13 @@ SAMPLERS = {"sphere": lambda n, rng: sphere_sample(n, rng)[0], "capsule": capsul
 DENSITIES = (1000, 4000)
 
 
-@pytest.mark.xfail(strict=True, reason="open: the pipeline's inner balls keep poles far from "
-                   "the axis (the dual shape's vertices reach as far), and M_I's median does "
-                   "not fall on the sphere; see the printed table")
-@pytest.mark.parametrize("shape", list(SAMPLERS))
+OPEN = pytest.mark.xfail(strict=True, reason="open: the pipeline's inner balls keep poles far "
+                         "from the axis (the dual shape's vertices reach as far), and M_I's "
+                         "median does not fall on the sphere; see the printed table")
+
+
+@pytest.mark.parametrize("shape", [pytest.param(s, marks=OPEN) for s in ("sphere", "capsule", "torus")]
+                         + ["box"])
 def test_convergence_to_the_known_medial_axis(shape):
     # As the sample grows denser, M_I moves to the shape's medial axis: the largest
     # distance from its points to the true axis (one-sided Hausdorff) falls. The dual
