@@ -16,13 +16,18 @@ start=$SECONDS
 step() { echo "== $1 ($((SECONDS - start)) s)"; }
 
 launcher=()
-if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+if command -v ccache >/dev/null; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  # Debug builds hash the working directory: relative paths let a fresh clone reuse the
+  # objects of an earlier one (CI builds each run in a new clone).
+  export CCACHE_BASEDIR=$root CCACHE_NOHASHDIR=1
+fi
 
 # Build one sanitizer's tree and a Python package folder that imports its extension.
 build_tree() {
   local kind=$1 flags=$2 dir="$build/$1"
   cmake -S . -B "$dir" -G Ninja -Wno-dev -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -fno-omit-frame-pointer $flags" \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -fno-omit-frame-pointer -fdebug-prefix-map=$root=. $flags" \
     -DCMAKE_EXE_LINKER_FLAGS="$flags" -DCMAKE_SHARED_LINKER_FLAGS="$flags" \
     -DCMAKE_MODULE_LINKER_FLAGS="$flags" \
     -DSHAPEQUERY_BUILD_PYTHON=ON -DSHAPEQUERY_BUILD_TESTS=ON \
@@ -66,15 +71,17 @@ for kind in "${kinds[@]}"; do
     build_tree thread "-fsanitize=thread"
     # TBB is not instrumented: the synchronisation of its tasks (CGAL's parallel
     # sort and Delaunay) is invisible to TSan. Our own threads (parallel_for) are.
+    # CGAL's Parallel_tag code (parallel insertion, its parallel spatial sort) runs on TBB
+    # tasks whose waits, inlined from TBB's headers, carry no TBB frame: match the tag.
     # At exit, libtbbmalloc's finaliser unlocks a mutex it has destroyed.
     printf '%s\n' called_from_lib:libtbb.so.12 called_from_lib:libtbbmalloc.so.2 \
-      'race:tbb::detail::' mutex:__cxa_finalize \
+      'race:tbb::detail::' 'race:Parallel_tag' mutex:__cxa_finalize \
       >"$build/thread/tsan.supp"
     export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$build/thread/tsan.supp"
     # Four workers on any machine, so that every parallel path runs threaded.
     export SHAPEQUERY_NUM_THREADS=4
     step "TSan: C++ tests, 4 workers"
-    "$build/thread/tests/cpp/shapequery_tests"
+    "$build/thread/tests/cpp/shapequery_tests" "~*fraction of a second*"  # latency: as for ASan
     step "TSan: tests/python/test_threads.py"
     LD_PRELOAD="$(runtime libtsan.so) $(runtime libstdc++.so)" PYTHONPATH="$build/thread/pkg" \
       python -m pytest -q -p no:cacheprovider -p no:benchmark -p no:xdist --capture=sys \
