@@ -14,7 +14,6 @@
 #include "detail/alpha_complex.hpp"
 #include "detail/delaunay_triangulation.hpp"
 #include "detail/disjoint_sets.hpp"
-#include "detail/power_vertex.hpp"
 #include "detail/regular_triangulation.hpp"
 #include "shapequery/error.hpp"
 
@@ -28,6 +27,8 @@ using Vec = std::array<double, 3>;
 /// (rounding apart: each is computed from the power point of a triangle, h and
 /// the power vertices around it, to about 1e-13 of the size on polar balls).
 constexpr double coincident = 1e-9;
+/// The power offset K is classified with, as a fraction of the union's squared size.
+constexpr double power_tolerance = 1e-12;
 /// A corner this close to a bisector, as a fraction of the union's size, is on it.
 constexpr double on_plane = 1e-12;
 /// Corners of the axis closer than this fraction of the union's size are one.
@@ -85,22 +86,28 @@ std::vector<BoundaryVertex> merge_coincident(std::vector<BoundaryVertex> found, 
   return out;
 }
 
-/// Where the power edge of each triangle of the dual shape leaves the union:
-/// the line of the triangle's power point o and normal n meets the three
-/// spheres at o +- h n (h^2 = -power of o); such a point is a boundary vertex
-/// when it lies on the power edge, between the power vertices of the two
-/// cells (a hull facet's edge is a ray, away from its cell's fourth vertex).
+/// Where the power edge of each triangle of the dual shape leaves the union, read
+/// off the dual shape's own flags so that the two agree exactly. Along the line of
+/// the triangle's power point o and normal n the three balls' power is t^2 - h^2
+/// (h^2 = -power of o), <= 0 at the power vertex of a cell in K and > 0 at one of a
+/// cell outside; the power vertex of the cell beyond the facet lies further along
+/// the normal pointing out of the nearer cell (local regularity). So a triangle of K
+/// between two cells of K has no boundary vertex, one between a cell in K and one
+/// outside has o + h n, n pointing to the outside cell, and one between two cells
+/// outside has o +- h n. No position is compared with a power vertex: near-degenerate
+/// cells (the polar balls of a sample all meet at it) cannot disagree with K.
 template <class Tr, class Cell>
 std::vector<BoundaryVertex> boundary_vertices(const Tr& tr, const std::vector<Cell>& cells,
-                                              const std::vector<char>& facet_in,
-                                              const double* xyz, const double* weights) {
+                                              const std::vector<char>& cell_in,
+                                              const std::vector<char>& facet_in) {
   const auto power_point = tr.geom_traits().construct_weighted_circumcenter_3_object();
   std::vector<BoundaryVertex> out;
   for (std::size_t k = 0; k < cells.size(); ++k) {
     const Cell c = cells[k];
     for (int i = 0; i < 4; ++i) {
       const Cell nb = c->neighbor(i);
-      if (!facet_in[4 * k + i] || static_cast<std::size_t>(nb->info()) < k) continue;
+      const auto kn = static_cast<std::size_t>(nb->info());
+      if (!facet_in[4 * k + i] || kn < k || (cell_in[k] && cell_in[kn])) continue;
       const auto& p = c->vertex((i + 1) & 3)->point();
       const auto& q = c->vertex((i + 2) & 3)->point();
       const auto& r = c->vertex((i + 3) & 3)->point();
@@ -109,43 +116,26 @@ std::vector<BoundaryVertex> boundary_vertices(const Tr& tr, const std::vector<Ce
       Vec n = cross(sub(b, a), sub(d, a));
       const double len = std::sqrt(norm2(n));
       if (!(len > 0)) continue;
-      n = {n[0] / len, n[1] / len, n[2] / len};
-      const double h2 = CGAL::to_double(p.weight()) - norm2(sub(o, a));
-      if (!(h2 > 0)) continue;
-      const double h = std::sqrt(h2);
-      double lo = -HUGE_VAL, hi = HUGE_VAL;
-      double ends[2];
-      int n_ends = 0;
-      for (const Cell cell : {c, nb}) {
-        if (tr.is_infinite(cell)) continue;
-        // Nearly flat cells are common among polar balls: quadruple precision there.
-        const double* corner[4];
-        double w[4];
-        for (int j = 0; j < 4; ++j) {
-          const index_t b = cell->vertex(j)->info();
-          corner[j] = xyz + 3 * b;
-          w[j] = weights[b];
-        }
-        Vec vertex;
-        detail::power_vertex(corner, w, vertex.data());
-        ends[n_ends++] = dot(sub(vertex, o), n);
-      }
-      if (n_ends == 2) {
-        lo = std::min(ends[0], ends[1]);
-        hi = std::max(ends[0], ends[1]);
-      } else if (n_ends == 1) {
-        const Cell finite = tr.is_infinite(c) ? nb : c;
-        const int opposite = tr.is_infinite(c) ? nb->index(c) : i;
-        const double side = dot(sub(vec(finite->vertex(opposite)->point().point()), o), n);
-        (side > 0 ? hi : lo) = ends[0];
-      }
+      // n out of c: away from c's vertex opposite the facet (an exact orientation;
+      // the far balls keep every facet of K off the hull, so that vertex is finite).
+      if (tr.is_infinite(c->vertex(i))) continue;
+      const double side = CGAL::orientation(p.point(), q.point(), r.point(),
+                                            c->vertex(i)->point().point()) == CGAL::POSITIVE
+                              ? -1.0
+                              : 1.0;
+      n = {side * n[0] / len, side * n[1] / len, side * n[2] / len};
+      // On the spheres themselves (a facet that K holds only by `grow` has h = 0).
+      const double h = std::sqrt(std::max(CGAL::to_double(p.weight()) - norm2(sub(o, a)), 0.0));
       const std::array<index_t, 3> balls = detail::sorted_row<3>(
           {c->vertex((i + 1) & 3)->info(), c->vertex((i + 2) & 3)->info(),
            c->vertex((i + 3) & 3)->info()});
-      for (const double s : {-h, h})
-        if (s >= lo && s <= hi)
-          out.push_back({{o[0] + s * n[0], o[1] + s * n[1], o[2] + s * n[2]},
-                         {balls.begin(), balls.end()}});
+      std::vector<double> at;
+      if (cell_in[k]) at = {h};
+      else if (cell_in[kn]) at = {-h};
+      else at = {-h, h};
+      for (const double s : at)
+        out.push_back({{o[0] + s * n[0], o[1] + s * n[1], o[2] + s * n[2]},
+                       {balls.begin(), balls.end()}});
     }
   }
   return out;
@@ -298,9 +288,13 @@ class TetrahedronClipper {
                      double size)
       : bv_(vertices), offsets_(offsets), neighbours_(neighbours), size_(size) {}
 
+  /// `facet_side[t]`: the exact orientation of the facet opposite corner t (its
+  /// other corners in ascending order) and corner t. `folded` receives the facets,
+  /// as ball triples, that a tetrahedron flat in a bisector covers twice.
   void run(const std::array<index_t, 4>& balls, const std::array<Vec, 4>& corners,
-           const std::array<double, 4>& radii, index_t seed,
-           std::vector<std::vector<CornerKey>>& polygons) {
+           const std::array<double, 4>& squared_radii, const std::array<int, 4>& facet_side,
+           index_t seed, std::vector<std::vector<CornerKey>>& polygons,
+           std::vector<std::array<index_t, 3>>& folded) {
     std::vector<index_t> queue{seed}, seen{seed};
     std::vector<double> value;
     for (std::size_t head = 0; head < queue.size(); ++head) {
@@ -309,7 +303,7 @@ class TetrahedronClipper {
       bool empty = false;
       for (index_t j = offsets_[v]; j < offsets_[v + 1] && !empty; ++j) {
         const index_t u = neighbours_[j];
-        if (!side_values(cell, balls, radii, v, u, value)) continue;
+        if (!side_values(cell, balls, squared_radii, v, u, value)) continue;
         const Vec normal = sub(bv_[u].at, bv_[v].at);
         const double scale = std::sqrt(norm2(normal));
         if (!cell.clip(value, u, {normal[0] / scale, normal[1] / scale, normal[2] / scale}))
@@ -319,14 +313,42 @@ class TetrahedronClipper {
       // The cell's corners and sides on a bisector that leaves no face in the
       // tetrahedron (its faces lie outside, the tetrahedron touches them along an
       // edge or at a corner) are pieces of the axis of lower dimension.
+      // A facet of the tetrahedron on such a bisector (the sites mirror images in
+      // the plane of three centres on both their spheres) is a sheet of the axis.
       for (index_t j = offsets_[v]; j < offsets_[v + 1]; ++j) {
         const index_t u = neighbours_[j];
-        side_values(cell, balls, radii, v, u, value);
+        side_values(cell, balls, squared_radii, v, u, value);
         for (std::size_t k = 0; k < cell.vertices.size(); ++k) {
           auto& planes = cell.vertices[k].planes;
           if (value[k] == 0 && std::find(planes.begin(), planes.end(), u) == planes.end())
             planes.push_back(u);
         }
+        // The whole tetrahedron in the bisector (the centres of spheres through
+        // both sites are coplanar: the polar balls of one Voronoi face of the
+        // samples), flat up to rounding: its facets facing one way cover that
+        // quadrilateral once, those facing the other way cover it again.
+        const bool flat = cell.vertices.size() == 4 &&
+                          std::all_of(value.begin(), value.end(), [](double d) { return d == 0; });
+        const Vec up = v < u ? sub(bv_[u].at, bv_[v].at) : sub(bv_[v].at, bv_[u].at);
+        for (const PolyFace& f : cell.faces)
+          if (f.label < 0 && std::all_of(f.corners.begin(), f.corners.end(),
+                                         [&](int k) { return value[k] == 0; })) {
+            if (flat) {
+              const int t = -1 - static_cast<int>(f.label);
+              std::array<int, 3> abd{};
+              for (int q = 0, m = 0; q < 4; ++q)
+                if (q != t) abd[m++] = q;
+              const Vec normal = cross(sub(corners[abd[1]], corners[abd[0]]),
+                                       sub(corners[abd[2]], corners[abd[0]]));
+              if (-facet_side[t] * dot(normal, up) < 0) {
+                folded.push_back(detail::sorted_row<3>({balls[abd[0]], balls[abd[1]], balls[abd[2]]}));
+                continue;
+              }
+            }
+            std::vector<CornerKey> polygon;
+            for (const int k : f.corners) polygon.push_back(corner_key(cell.vertices[k], balls, v));
+            polygons.push_back(std::move(polygon));
+          }
       }
       for (std::size_t k = 0; k < cell.vertices.size(); ++k)
         for (const index_t p : cell.vertices[k].planes)
@@ -364,7 +386,7 @@ class TetrahedronClipper {
   /// within rounding of the construction, ~1e-13 of the size, called 0 too).
   /// Returns whether any is > 0 (the plane cuts the cell).
   bool side_values(const Polytope& cell, const std::array<index_t, 4>& balls,
-                   const std::array<double, 4>& radii, index_t v, index_t u,
+                   const std::array<double, 4>& squared_radii, index_t v, index_t u,
                    std::vector<double>& value) const {
     const Vec& pv = bv_[v].at;
     const Vec& pu = bv_[u].at;
@@ -377,7 +399,7 @@ class TetrahedronClipper {
       if (x.ball >= 0 && on_sphere_of(bv_[v], x.ball) && on_sphere_of(bv_[u], x.ball)) {
         d = 0;
       } else if (x.ball >= 0) {
-        const double r2 = radii[local(balls, x.ball)] * radii[local(balls, x.ball)];
+        const double r2 = squared_radii[local(balls, x.ball)];
         d = (on_sphere_of(bv_[v], x.ball) ? r2 : norm2(sub(x.at, pv))) -
             (on_sphere_of(bv_[u], x.ball) ? r2 : norm2(sub(x.at, pu)));
       } else {
@@ -476,6 +498,8 @@ class Assembler {
   }
 
   void polygon(std::vector<index_t> ids) { polygons_.push_back(std::move(ids)); }
+  /// A facet (three corners) covered twice by a flat tetrahedron: dropped wherever found.
+  void fold(const std::array<index_t, 3>& ids) { folded_.push_back(ids); }
   void bare_edge(index_t a, index_t b) { bare_.push_back(pair(a, b)); }
 
   /// Merges the corners closer than `tolerance`, then writes the complex.
@@ -499,6 +523,19 @@ class Assembler {
       }
       id[k] = id[root];
     }
+    // Folded facets, and their sides as bare edges (a flat tetrahedron's second
+    // diagonal); a side some kept polygon has stays, as that polygon's.
+    std::unordered_set<std::vector<index_t>, KeyHash> folded;
+    std::vector<std::array<index_t, 2>> folded_sides;
+    for (const auto& f : folded_) {
+      std::vector<index_t> ids{id[f[0]], id[f[1]], id[f[2]]};
+      std::sort(ids.begin(), ids.end());
+      folded_sides.push_back({ids[0], ids[1]});
+      folded_sides.push_back({ids[0], ids[2]});
+      folded_sides.push_back({ids[1], ids[2]});
+      folded.insert(std::move(ids));
+    }
+    std::sort(folded_sides.begin(), folded_sides.end());
     std::unordered_set<std::vector<index_t>, KeyHash> seen;
     std::vector<std::array<index_t, 2>> edges, sides;
     for (const auto& raw : polygons_) {
@@ -511,6 +548,7 @@ class Assembler {
       // A Voronoi face on a facet shared by two tetrahedra comes from both: keep one.
       std::vector<index_t> corners = clean;
       std::sort(corners.begin(), corners.end());
+      if (folded.count(corners) > 0) continue;
       if (!seen.insert(std::move(corners)).second) continue;
       out_.polygon_indices.insert(out_.polygon_indices.end(), clean.begin(), clean.end());
       out_.polygon_offsets.push_back(static_cast<index_t>(out_.polygon_indices.size()));
@@ -521,8 +559,12 @@ class Assembler {
         if (j > 1) edges.push_back(pair(clean[0], clean[j]));
       }
     }
-    for (const auto& e : bare_)
-      if (id[e[0]] != id[e[1]]) sides.push_back(pair(id[e[0]], id[e[1]]));
+    for (const auto& e : bare_) {
+      const auto side = pair(id[e[0]], id[e[1]]);
+      if (side[0] != side[1] &&
+          !std::binary_search(folded_sides.begin(), folded_sides.end(), side))
+        sides.push_back(side);
+    }
     std::sort(sides.begin(), sides.end());
     sides.erase(std::unique(sides.begin(), sides.end()), sides.end());
     out_.n_sides = static_cast<index_t>(sides.size());
@@ -545,6 +587,7 @@ class Assembler {
   std::vector<double> radius_;
   std::vector<std::vector<index_t>> polygons_;
   std::vector<std::array<index_t, 2>> bare_;
+  std::vector<std::array<index_t, 3>> folded_;
 };
 
 }  // namespace
@@ -584,7 +627,12 @@ UnionMedialAxis union_medial_axis(const BallsView& balls) {
   const int threads = detail::triangulation_threads(n, 0);
   return detail::with_triangulation_3<detail::Regular3, detail::Regular3Parallel>(
       all, weights.data(), threads, [&](auto& rt) {
-        auto alpha = detail::alpha_complex_at_zero(rt, n + 4);
+        // K with every weight grown by `grow`, far below any feature: where spheres
+        // meet many at one point (the polar balls of a sample all pass through it)
+        // the cells there have power within rounding of 0, and this counts them all
+        // in, as if the point were exact; the boundary vertices follow K's flags.
+        const double grow = power_tolerance * (extent + 2 * max_r) * (extent + 2 * max_r);
+        auto alpha = detail::alpha_complex_at_zero(rt, n + 4, grow);
         const SimplicialComplex& k = alpha.complex;
         Assembler assembly(out);
         const auto center = [&](index_t ball) {
@@ -629,7 +677,7 @@ UnionMedialAxis union_medial_axis(const BallsView& balls) {
           if (alpha.cell_in[ci]) tets.push_back(static_cast<index_t>(ci));
         if (!tets.empty()) {
           const std::vector<BoundaryVertex> bv = merge_coincident(
-              boundary_vertices(rt, cells, alpha.facet_in, points.data(), weights.data()),
+              boundary_vertices(rt, cells, alpha.cell_in, alpha.facet_in),
               coincident * (extent + 2 * max_r));
           detail::Delaunay3 dt;
           std::vector<std::pair<detail::Kernel::Point_3, index_t>> sites;
@@ -654,15 +702,26 @@ UnionMedialAxis union_medial_axis(const BallsView& balls) {
           typename detail::Delaunay3::Vertex_handle hint;
           std::vector<std::array<index_t, 4>> tet_balls(tets.size());
           std::vector<std::array<Vec, 4>> tet_corners(tets.size());
-          std::vector<std::array<double, 4>> tet_radii(tets.size());
+          std::vector<std::array<double, 4>> tet_squared_radii(tets.size());
+          std::vector<std::array<int, 4>> tet_facet_side(tets.size());
           for (std::size_t t = 0; t < tets.size(); ++t) {
             const auto cell = cells[tets[t]];
+            for (int f = 0; f < 4; ++f) {
+              std::array<const detail::Kernel::Point_3*, 3> abd{};
+              for (int q = 0, m = 0; q < 4; ++q)
+                if (q != f) abd[m++] = &cell->vertex(q)->point().point();
+              tet_facet_side[t][f] =
+                  CGAL::orientation(*abd[0], *abd[1], *abd[2], cell->vertex(f)->point().point()) ==
+                          CGAL::POSITIVE
+                      ? 1
+                      : -1;
+            }
             Vec mean{0, 0, 0};
             for (int j = 0; j < 4; ++j) {
               const index_t b = cell->vertex(j)->info();
               tet_balls[t][j] = b;
               tet_corners[t][j] = {c[3 * b], c[3 * b + 1], c[3 * b + 2]};
-              tet_radii[t][j] = radii[b];
+              tet_squared_radii[t][j] = radii[b] * radii[b];
               for (int a = 0; a < 3; ++a) mean[a] += tet_corners[t][j][a] / 4;
             }
             hint = dt.nearest_vertex({mean[0], mean[1], mean[2]},
@@ -673,15 +732,19 @@ UnionMedialAxis union_medial_axis(const BallsView& balls) {
           const auto n_tets = static_cast<index_t>(tets.size());
           const int workers = detail::worker_count(n_tets, index_t{1} << 10);
           std::vector<std::vector<std::vector<CornerKey>>> found(static_cast<std::size_t>(workers));
+          std::vector<std::vector<std::array<index_t, 3>>> folded(static_cast<std::size_t>(workers));
           detail::parallel_for(n_tets, workers, [&](int w, index_t begin, index_t end) {
             const detail::CancelPoll cancel;
             TetrahedronClipper clipper(bv, offsets, neighbours, extent + 2 * max_r);
             for (index_t t = begin; t < end; ++t) {
               cancel.every(t - begin);
-              clipper.run(tet_balls[t], tet_corners[t], tet_radii[t], seeds[t], found[w]);
+              clipper.run(tet_balls[t], tet_corners[t], tet_squared_radii[t], tet_facet_side[t],
+                          seeds[t], found[w], folded[w]);
             }
           });
           detail::check_cancelled();
+          for (const auto& part : folded)
+            for (const auto& f : part) assembly.fold({center(f[0]), center(f[1]), center(f[2])});
           for (const auto& part : found)
             for (const auto& polygon : part) {
               std::vector<index_t> ids;

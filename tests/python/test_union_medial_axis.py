@@ -129,23 +129,19 @@ def small_union(seed: int) -> tuple[np.ndarray, np.ndarray]:
     return rng.random((7, 3)) * 1.6, 0.55 + 0.35 * rng.random(7)
 
 
-@pytest.mark.parametrize("seed", range(4))
-def test_brute_force_two_feet_on_the_axis_one_off_it(seed):
-    # The definition, by brute force on small unions of 7 balls, with the exact distance
-    # to the boundary (union_distance, checked here against a dense sample of the
-    # boundary):
-    # * on the axis there are two feet: the distance has a kink, and its central
-    #   differences are shorter than 1 (except near a sheet's rim, where the feet meet);
-    # * off the axis there is one: where the foot jumps between two points 0.01 apart
-    #   (their gradients 20 degrees or more apart), the axis must pass between them, so
-    #   every such pair lies within 0.05 of the complex; and away from the complex the
-    #   gradient has length 1.
-    c, r = small_union(seed)
-    rng = np.random.default_rng(seed)
-    m = sq.union_medial_axis(c, r)
+def check_two_feet(c: np.ndarray, r: np.ndarray, m: sq.UnionMedialAxis, rng) -> None:
+    """The definition by brute force, with the exact distance to the boundary
+    (union_distance, checked here against a dense sample of the boundary):
+    * on the axis there are two feet: the distance has a kink, and its central
+      differences are shorter than 1 (except near a sheet's rim, where the feet meet);
+    * off the axis there is one: where the foot jumps between two points 0.01 apart
+      (their gradients 20 degrees or more apart), the axis must pass between them, so
+      every such pair lies within 0.05 of the complex; and away from the complex the
+      gradient has length 1."""
+    n = len(c)
     boundary = cKDTree(boundary_samples(c, r, 20_000, rng))
     spacing = np.sqrt(4 * np.pi * (r**2).sum() / boundary.n)
-    probe = c[rng.integers(7, size=2000)] + rng.normal(size=(2000, 3)) * 0.4
+    probe = c[rng.integers(n, size=2000)] + rng.normal(size=(2000, 3)) * 0.4
     probe = probe[np.linalg.norm(probe[:, None] - c[None], axis=2).min(axis=1) > 1e-3]
     np.testing.assert_allclose(np.abs(sq.union_distance(c, r, probe)), boundary.query(probe)[0],
                                atol=2 * spacing)
@@ -155,7 +151,7 @@ def test_brute_force_two_feet_on_the_axis_one_off_it(seed):
     kinked = np.linalg.norm(gradient(c, r, on), axis=1) < 1 - 1e-4
     assert kinked.mean() > 0.9, kinked.mean()
 
-    x = c[rng.integers(7, size=6000)] + rng.normal(size=(6000, 3)) * 0.4
+    x = c[rng.integers(n, size=6000)] + rng.normal(size=(6000, 3)) * 0.4
     x = x[sq.union_distance(c, r, x) < -0.03]  # x + step stays inside, 0.02 deep
     step = rng.normal(size=x.shape)
     step *= 0.01 / np.linalg.norm(step, axis=1, keepdims=True)
@@ -167,6 +163,14 @@ def test_brute_force_two_feet_on_the_axis_one_off_it(seed):
     away = near > 0.05
     assert away.sum() > 1000
     np.testing.assert_allclose(np.linalg.norm(g0[away], axis=1), 1, atol=1e-5)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_brute_force_two_feet_on_the_axis_one_off_it(seed):
+    # On small random unions of 7 balls (see check_two_feet).
+    c, r = small_union(seed)
+    rng = np.random.default_rng(seed)
+    check_two_feet(c, r, sq.union_medial_axis(c, r), rng)
 
 
 @pytest.mark.parametrize("seed", range(4))
@@ -341,3 +345,30 @@ def test_bad_input():
         sq.union_medial_axis([[0, 0, np.nan]], [1.0])
     empty = sq.union_medial_axis(np.zeros((0, 3)), np.zeros(0))
     assert len(empty.points) == 0 and empty.euler_characteristic == 0
+
+
+# Four balls whose spheres all pass through one point X outside their centres'
+# tetrahedron (X beyond the face opposite the last centre). The boundary vertices are
+# X and the mirror images of X in the planes of the three faces through the last
+# centre (the fourth mirror lies inside the last ball). The whole tetrahedron is in
+# X's Voronoi cell, and those three faces lie on the bisectors of X and the mirrors:
+# the axis is the three faces (a disc, chi 1). The power vertex of the four balls is
+# X with power 0 up to rounding: K may hold the tetrahedron or not, by the last bit.
+THROUGH_X = np.array([[0.9, -0.3, 0.25], [-0.2, 0.95, 0.3], [-0.8, -0.7, 0.35], [0.05, 0.1, 1.1]])
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_four_spheres_through_one_boundary_point(seed):
+    rng = np.random.default_rng(seed)
+    q, _ = np.linalg.qr(rng.normal(size=(3, 3)))
+    x = rng.normal(size=3)
+    c = THROUGH_X @ q.T * (0.5 + rng.random()) + x
+    r = np.linalg.norm(c - x, axis=1)
+    m = sq.union_medial_axis(c, r)
+    assert m.euler_characteristic == 1
+    faces = {tuple(sorted(map(tuple, np.round(m.points[m.polygon(k)], 9))))
+             for k in range(m.n_polygons)}
+    assert faces == {tuple(sorted(map(tuple, np.round(c[[i, j, 3]], 9))))
+                     for i, j in [(0, 1), (0, 2), (1, 2)]}
+    if seed == 0:
+        check_two_feet(c, r, m, rng)

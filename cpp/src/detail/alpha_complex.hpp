@@ -43,11 +43,12 @@ std::array<index_t, K> sorted_row(std::array<index_t, K> r) {
 /// and that sphere's squared radius is <= 0), with the same exact
 /// predicates, but on flat arrays indexed by cell number instead of an edge
 /// map, and in parallel: a sixth of Fixed_alpha_shape_3's time.
+/// `grow` > 0 classifies as if every weight were grown by it (alpha = grow).
 template <class Tr>
-AlphaComplex<typename Tr::Cell_handle> alpha_complex_at_zero(Tr& tr, index_t n) {
+AlphaComplex<typename Tr::Cell_handle> alpha_complex_at_zero(Tr& tr, index_t n, double grow = 0) {
   using Cell = typename Tr::Cell_handle;
   const auto compare = tr.geom_traits().compare_weighted_squared_radius_3_object();
-  const typename Tr::Geom_traits::FT zero(0);
+  const typename Tr::Geom_traits::FT alpha(grow);
 
   std::vector<Cell> cells;
   cells.reserve(tr.tds().number_of_cells());
@@ -66,7 +67,7 @@ AlphaComplex<typename Tr::Cell_handle> alpha_complex_at_zero(Tr& tr, index_t n) 
       const Cell c = cells[k];
       if (tr.is_infinite(c)) continue;
       cell_in[k] = compare(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(),
-                           c->vertex(3)->point(), zero) != CGAL::POSITIVE;
+                           c->vertex(3)->point(), alpha) != CGAL::POSITIVE;
     }
   });
   // Each finite facet once, from the cell of smaller number; it writes both
@@ -84,7 +85,7 @@ AlphaComplex<typename Tr::Cell_handle> alpha_complex_at_zero(Tr& tr, index_t n) 
         if (!in)
           in = tr.is_Gabriel(c, i) &&
                compare(c->vertex((i + 1) & 3)->point(), c->vertex((i + 2) & 3)->point(),
-                       c->vertex((i + 3) & 3)->point(), zero) != CGAL::POSITIVE;
+                       c->vertex((i + 3) & 3)->point(), alpha) != CGAL::POSITIVE;
         facet_in[4 * k + i] = in;
         facet_in[4 * kn + nb->index(c)] = in;
       }
@@ -112,7 +113,7 @@ AlphaComplex<typename Tr::Cell_handle> alpha_complex_at_zero(Tr& tr, index_t n) 
           if (j != ia && j != ib && facet_in[4 * number + j]) in = true;
       } while (!in && ++cc != done);
       if (!in)
-        in = tr.is_Gabriel(e) && compare(a->point(), b->point(), zero) != CGAL::POSITIVE;
+        in = tr.is_Gabriel(e) && compare(a->point(), b->point(), alpha) != CGAL::POSITIVE;
       if (in) kept[w].push_back(sorted_row<2>({a->info(), b->info()}));
     }
   });
@@ -124,7 +125,7 @@ AlphaComplex<typename Tr::Cell_handle> alpha_complex_at_zero(Tr& tr, index_t n) 
   std::vector<char> on_edge(static_cast<std::size_t>(n), 0);
   for (const auto& r : edge_rows) on_edge[r[0]] = on_edge[r[1]] = 1;
   for (auto v : tr.finite_vertex_handles())
-    if (on_edge[v->info()] || (tr.is_Gabriel(v) && compare(v->point(), zero) != CGAL::POSITIVE))
+    if (on_edge[v->info()] || (tr.is_Gabriel(v) && compare(v->point(), alpha) != CGAL::POSITIVE))
       out.vertices.push_back(v->info());
   std::sort(out.vertices.begin(), out.vertices.end());
   append_sorted(edge_rows, out.edges);
