@@ -23,10 +23,12 @@ namespace {
 
 using Vec = std::array<double, 3>;
 
-/// Boundary vertices closer than this fraction of the union's size are one point
-/// (rounding apart: each is computed from the power point of a triangle, h and
-/// the power vertices around it, to about 1e-13 of the size on polar balls).
-constexpr double coincident = 1e-9;
+/// Boundary vertices closer than this fraction of the union's size are one point.
+/// Polar balls meet at their sample only up to the error of their centres, and
+/// three spheres of close centres amplify it: four polar balls of a sphere sample,
+/// centres 1e-4 apart, put the sample's copies 7e-9 apart. Sites that close cannot
+/// be told apart by the bisector tests anyway.
+constexpr double coincident = 1e-7;
 /// The power offset K is classified with, as a fraction of the union's squared size.
 constexpr double power_tolerance = 1e-12;
 /// A corner this close to a bisector, as a fraction of the union's size, is on it.
@@ -86,6 +88,54 @@ std::vector<BoundaryVertex> merge_coincident(std::vector<BoundaryVertex> found, 
   return out;
 }
 
+template <class Real>
+void facet_line_as(const Vec& a, const Vec& b, const Vec& d, double wa, double wb, double wd,
+                   Vec& o, Vec& n, double& h2) {
+  Real u[3], v[3], m[3], vm[3], mu[3];
+  for (int k = 0; k < 3; ++k) {
+    u[k] = Real(b[k]) - Real(a[k]);
+    v[k] = Real(d[k]) - Real(a[k]);
+  }
+  const auto cross_into = [](const Real* x, const Real* y, Real* z) {
+    z[0] = x[1] * y[2] - x[2] * y[1];
+    z[1] = x[2] * y[0] - x[0] * y[2];
+    z[2] = x[0] * y[1] - x[1] * y[0];
+  };
+  cross_into(u, v, m);
+  cross_into(v, m, vm);
+  cross_into(m, u, mu);
+  const Real mm = m[0] * m[0] + m[1] * m[1] + m[2] * m[2];
+  const Real alpha = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2] - (Real(wb) - Real(wa))) / 2;
+  const Real beta = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2] - (Real(wd) - Real(wa))) / 2;
+  Real x[3], xx = 0;
+  for (int k = 0; k < 3; ++k) {
+    x[k] = (alpha * vm[k] + beta * mu[k]) / mm;
+    xx += x[k] * x[k];
+  }
+  h2 = static_cast<double>(Real(wa) - xx);
+  const double len = std::sqrt(static_cast<double>(mm));
+  for (int k = 0; k < 3; ++k) {
+    o[k] = static_cast<double>(Real(a[k]) + x[k]);
+    n[k] = static_cast<double>(m[k]) / len;
+  }
+}
+
+/// The line of a triangle's power edge: its power point o (equal power to the three
+/// weighted points, in their plane), unit normal n, and h2 = -power of o. In
+/// quadruple precision: a triangle of close centres under big spheres (the polar
+/// balls of a sample's neighbours) puts o far from it, badly conditioned in double,
+/// and the copies of one boundary vertex from its triangles must agree.
+bool facet_line(const Vec& a, const Vec& b, const Vec& d, double wa, double wb, double wd, Vec& o,
+                Vec& n, double& h2) {
+  if (norm2(cross(sub(b, a), sub(d, a))) == 0) return false;
+#ifdef __SIZEOF_FLOAT128__
+  facet_line_as<__float128>(a, b, d, wa, wb, wd, o, n, h2);
+#else
+  facet_line_as<long double>(a, b, d, wa, wb, wd, o, n, h2);
+#endif
+  return std::isfinite(o[0] + o[1] + o[2] + h2);
+}
+
 /// Where the power edge of each triangle of the dual shape leaves the union, read
 /// off the dual shape's own flags so that the two agree exactly. Along the line of
 /// the triangle's power point o and normal n the three balls' power is t^2 - h^2
@@ -100,7 +150,6 @@ template <class Tr, class Cell>
 std::vector<BoundaryVertex> boundary_vertices(const Tr& tr, const std::vector<Cell>& cells,
                                               const std::vector<char>& cell_in,
                                               const std::vector<char>& facet_in) {
-  const auto power_point = tr.geom_traits().construct_weighted_circumcenter_3_object();
   std::vector<BoundaryVertex> out;
   for (std::size_t k = 0; k < cells.size(); ++k) {
     const Cell c = cells[k];
@@ -111,11 +160,11 @@ std::vector<BoundaryVertex> boundary_vertices(const Tr& tr, const std::vector<Ce
       const auto& p = c->vertex((i + 1) & 3)->point();
       const auto& q = c->vertex((i + 2) & 3)->point();
       const auto& r = c->vertex((i + 3) & 3)->point();
-      const Vec o = vec(power_point(p, q, r));
-      const Vec a = vec(p.point()), b = vec(q.point()), d = vec(r.point());
-      Vec n = cross(sub(b, a), sub(d, a));
-      const double len = std::sqrt(norm2(n));
-      if (!(len > 0)) continue;
+      Vec o, n;
+      double h2 = 0;
+      if (!facet_line(vec(p.point()), vec(q.point()), vec(r.point()), CGAL::to_double(p.weight()),
+                      CGAL::to_double(q.weight()), CGAL::to_double(r.weight()), o, n, h2))
+        continue;
       // n out of c: away from c's vertex opposite the facet (an exact orientation;
       // the far balls keep every facet of K off the hull, so that vertex is finite).
       if (tr.is_infinite(c->vertex(i))) continue;
@@ -123,9 +172,9 @@ std::vector<BoundaryVertex> boundary_vertices(const Tr& tr, const std::vector<Ce
                                             c->vertex(i)->point().point()) == CGAL::POSITIVE
                               ? -1.0
                               : 1.0;
-      n = {side * n[0] / len, side * n[1] / len, side * n[2] / len};
+      n = {side * n[0], side * n[1], side * n[2]};
       // On the spheres themselves (a facet that K holds only by `grow` has h = 0).
-      const double h = std::sqrt(std::max(CGAL::to_double(p.weight()) - norm2(sub(o, a)), 0.0));
+      const double h = std::sqrt(std::max(h2, 0.0));
       const std::array<index_t, 3> balls = detail::sorted_row<3>(
           {c->vertex((i + 1) & 3)->info(), c->vertex((i + 2) & 3)->info(),
            c->vertex((i + 3) & 3)->info()});

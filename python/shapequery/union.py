@@ -338,12 +338,27 @@ def union_medial_axis(centers: ArrayLike, radii: ArrayLike) -> UnionMedialAxis:
     The power diagram of the balls restricted to U is not part of it: on a power
     face inside U, the nearest boundary point is the nearer crease point, one.
 
+    A facet of a tetrahedron of K can lie on such a bisector (the two vertices are
+    mirror images in the plane of three centres whose spheres pass through both):
+    that facet is a sheet of M.
+
     Each tetrahedron of K is clipped by the Voronoi cells of V that meet it (a walk
     over the Delaunay triangulation of V); corners are named by the planes they lie
     on, so neighbouring tetrahedra share them. The points lying on the centres'
     planes by construction (a bisector of two vertices on a common sphere passes
     through its centre) are put on them exactly. About as fast as the dual shape plus
     a Delaunay triangulation of V.
+
+    Degenerate unions are decided as if every squared radius were larger by 1e-12 of
+    the union's squared size: the inner polar balls of a sample all pass through it,
+    so the cells of K there have power 0 up to rounding; K counts them in, V is read
+    off K's flags (a triangle between a tetrahedron of K and a cell outside leaves U
+    once, towards the outside cell; between two cells outside, twice), the copies of
+    one vertex found from several triangles (computed in quadruple precision) are
+    one, and a tetrahedron flat in a bisector (coplanar centres: the polar balls of
+    one Voronoi face of the samples) counts its quadrilateral once. So the inner
+    polar balls of a sample give an axis of the solid's Euler characteristic
+    (Theorem 14 of the paper; tested on sphere, torus and double-torus samples).
 
     Parameters
     ----------

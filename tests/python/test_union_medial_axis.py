@@ -208,17 +208,13 @@ def torus_sample(n: int, rng, big: float = 1.0, small: float = 0.4):
     return np.column_stack([ring * np.cos(u), ring * np.sin(u), small * np.sin(v)]), normals
 
 
-# Known defect (issue 17 part 1, open): on inner polar balls, whose spheres meet many at
-# a time at the samples (every Voronoi vertex of the boundary vertices is then a centre,
-# the Delaunay triangulation of the boundary vertices is cospherical around each
-# centre), the complex's corners and sides are not yet assembled consistently: its
-# points lie on the axis (test_brute_force_* on polar balls below) but its Euler
-# characteristic is wrong (torus, 400 samples: -226). Generic unions are right.
-POLAR_CHI = pytest.mark.xfail(strict=True, reason="M_I's Euler characteristic on polar "
-                              "balls (degenerate, cospherical boundary vertices): known defect")
+# The inner polar balls of a sample are degenerate: the spheres meet many at a time at
+# the samples, and the centres of the polar balls of one Voronoi face of the samples
+# are coplanar (flat tetrahedra in K lying in a bisector of two boundary vertices).
+# These tests failed before union_medial_axis decided those cases consistently with K
+# (torus, 400 samples: chi -226).
 
 
-@POLAR_CHI
 @pytest.mark.parametrize("shape, chi", [("sphere", 1), ("torus", 0), ("double_torus", -1)])
 def test_theorem_14_euler_characteristic_of_the_inner_polar_balls_axis(shape, chi):
     # Amenta & Kolluri, Theorem 14: M_I, the medial axis of the union of the inner polar
@@ -310,21 +306,13 @@ def test_convergence_to_the_known_medial_axis(shape):
     assert rows[-1][1] < 0.6 * rows[0][1] and rows[-1][2] < rows[0][2]
 
 
-@POLAR_CHI
-def test_euler_characteristic_of_random_unions_and_polar_balls():
-    # Generic unions: the axis has the union's Euler characteristic (that of the dual
-    # shape, by the nerve theorem), on 60 random unions of 5 to 24 balls. Then the
-    # inner polar balls of a 400-sample torus: 0 (the known defect, see POLAR_CHI).
-    for seed in range(60):
-        rng = np.random.default_rng(seed)
-        n = 5 + seed % 20
-        c, r = rng.random((n, 3)) * 2, 0.3 + 0.4 * rng.random(n)
-        assert sq.union_medial_axis(c, r).euler_characteristic == \
-            sq.dual_shape(c, r).euler_characteristic
-    rng = np.random.default_rng(1)
-    p, normals = torus_sample(400, rng)
+@pytest.mark.parametrize("shape, seed", [("torus", 1), ("torus", 2), ("sphere", 1)])
+def test_euler_characteristic_of_the_polar_balls_of_small_samples(shape, seed):
+    # Theorem 14 at 400 samples (the torus's case was chi -226 before), with scipy's poles.
+    rng = np.random.default_rng(seed)
+    p, normals = torus_sample(400, rng) if shape == "torus" else sphere_sample(400, rng)
     c, r = inner_polar_balls(p + rng.normal(scale=1e-4, size=p.shape), normals)
-    assert sq.union_medial_axis(c, r).euler_characteristic == 0
+    assert sq.union_medial_axis(c, r).euler_characteristic == (0 if shape == "torus" else 1)
 
 
 def test_euler_characteristic_of_random_unions():
@@ -372,3 +360,23 @@ def test_four_spheres_through_one_boundary_point(seed):
                      for i, j in [(0, 1), (0, 2), (1, 2)]}
     if seed == 0:
         check_two_feet(c, r, m, rng)
+
+
+# Four of the inner polar balls of an 80-sample sphere (found by deleting balls while
+# the Euler characteristic stayed wrong): radii about 1, centres within 3e-4 of each
+# other, the four spheres through one sample. Each triangle of centres puts its power
+# point a radius away; computed in double, the sample's copies from the four triangles
+# fell 7e-9 apart and the axis got a spurious sheet between them (chi 0).
+NEAR_CONCENTRIC = (
+    np.array([[9.8921919465672081e-05, 3.0577194856329371e-05, -7.2697608408556214e-05],
+              [8.5610689344178814e-05, 2.2158416712492190e-05, -8.0454206853763921e-05],
+              [1.7996990337854069e-04, -8.5709137849110384e-05, -1.4977056719978066e-04],
+              [2.6362692210135652e-04, -1.3057240147607008e-04, -3.4692582640127867e-04]]),
+    np.array([0.9998269124792295, 0.9998359548079443, 0.9997166352509109, 0.9995643422261367]))
+
+
+def test_near_concentric_polar_balls():
+    c, r = NEAR_CONCENTRIC
+    m = sq.union_medial_axis(c, r)
+    assert m.euler_characteristic == 1
+    check_two_feet(c, r, m, np.random.default_rng(3))
