@@ -102,7 +102,7 @@ def worker(mode: str, path: str, threads: int | None) -> None:
         t = sq.delaunay(points, threads=threads)
         out["tetrahedra"] = int(t.n_simplices)
     else:
-        ma = sq.medial_axis(points, threads=threads)
+        ma = sq.medial_axis(points, threads=threads, union_axis=True)
         out["stages"] = ma.timings
         out["poles"] = len(ma.labels)
         out["inner"] = len(ma.inner_balls)
@@ -110,6 +110,7 @@ def worker(mode: str, path: str, threads: int | None) -> None:
         topo = sq.topology(ma.crust)
         out["crust"] = {"faces": topo.faces, "closed": topo.is_closed, "genus": topo.genus}
         out["dual_chi"] = ma.dual_shape.euler_characteristic
+        assert ma.union_medial_axis is not None
         out["axis_chi"] = ma.union_medial_axis.euler_characteristic
         b = ma.inner_balls
         begin = time.perf_counter()

@@ -73,8 +73,8 @@ def _add_medial_axis_parser(commands: Any) -> None:
         "medial-axis",
         help="poles, inner balls, power crust, power shape, dual shape and M_I of a sample",
         description="Computes the medial-axis approximations of a surface sample and writes "
-        "inner_balls.ply, poles.ply, power_shape.ply, dual_shape.ply, union_medial_axis.ply "
-        "and crust.ply to OUTDIR.")
+        "inner_balls.ply, poles.ply, power_shape.ply, dual_shape.ply, crust.ply and, with "
+        "--union-axis, union_medial_axis.ply to OUTDIR.")
     p.add_argument("input", help="a point file (.xyz, .pts, .txt: x y z per line; .npy: an "
                    "(n, 3) array) or a mesh (PLY, OBJ, OFF, STL) whose vertices are used")
     p.add_argument("-o", "--output", required=True, metavar="OUTDIR", help="output folder")
@@ -93,6 +93,9 @@ def _add_medial_axis_parser(commands: Any) -> None:
                    help="for noisy samples (powercrust's -R): defer the poles whose balls are "
                    "smaller than the nearest-sample distance / R or whose labels conflict "
                    "(0.4 suits noise up to a fifth of the sample spacing; default: off)")
+    p.add_argument("--union-axis", action="store_true",
+                   help="also compute M_I, the exact medial axis of the union of the inner "
+                   "balls (union_medial_axis.ply; off by default, an open defect)")
     p.add_argument("--threads", type=int, default=None, help="worker threads (default: all)")
     p.add_argument("--quiet", action="store_true", help="no progress lines")
 
@@ -153,7 +156,8 @@ def _medial_axis(args: Any) -> int:
         print(f"{name}: {what}", file=sys.stderr)
         result = sq.medial_axis(points, mesh=mesh if args.labels == "mesh" else None,
                                 threads=args.threads, progress=not args.quiet,
-                                sampling_ratio=args.sampling_ratio)
+                                sampling_ratio=args.sampling_ratio,
+                                union_axis=args.union_axis)
         paths = result.save(args.output)
     except (OSError, ValueError, sq.ShapeQueryError) as exc:
         print(f"{name}: {exc}", file=sys.stderr)

@@ -63,10 +63,12 @@ class MedialAxis:
         The dual complex of the union of the inner balls (over ``inner_balls.centers``),
         homotopy equivalent to the union (Amenta & Kolluri, Theorem 14); empty when
         the inner balls do not span 3-D (fewer than 4, or coplanar).
-    union_medial_axis : UnionMedialAxis
+    union_medial_axis : UnionMedialAxis or None
         M_I, the exact medial axis of the union of the inner balls (its sheets as
         polygons, each point with its medial radius), homotopy equivalent to the
-        solid on a dense sample (Theorem 14), the paper's Figure 2 (right).
+        solid on a dense sample (Theorem 14), the paper's Figure 2 (right); only with
+        ``union_axis=True`` (None otherwise: its Euler characteristic on some polar
+        balls is still off by one or two, an open defect).
     crust : Mesh
         The power crust: polygons between inner and outer power cells.
     timings : dict of str to float
@@ -84,7 +86,7 @@ class MedialAxis:
     inner_balls: Balls
     power_shape: SimplicialComplex
     dual_shape: SimplicialComplex
-    union_medial_axis: UnionMedialAxis
+    union_medial_axis: UnionMedialAxis | None
     crust: Mesh
     timings: dict[str, float] = field(default_factory=dict)
     deferred: BoolArray | None = None
@@ -115,9 +117,10 @@ class MedialAxis:
             rows.append((label, f"{len(k.vertices)} V, {len(k.edges)} E, {len(k.triangles)} F, "
                                 f"{len(k.tetrahedra)} T: chi {k.euler_characteristic}"))
         m = self.union_medial_axis
-        rows.append(("medial axis M_I", f"{len(m.points)} V, {len(m.edges)} E, "
-                                        f"{m.n_polygons} polygons ({len(m.triangles)} F): "
-                                        f"chi {m.euler_characteristic}"))
+        if m is not None:
+            rows.append(("medial axis M_I", f"{len(m.points)} V, {len(m.edges)} E, "
+                                            f"{m.n_polygons} polygons ({len(m.triangles)} F): "
+                                            f"chi {m.euler_characteristic}"))
         rows.append(("power crust", f"{t.faces} faces, closed {t.is_closed}, {t.components} "
                                     f"components, genus {genus}, chi {t.euler_characteristic}"))
         rows.append(("stages", ", ".join(f"{k} {v:.3f} s" for k, v in self.timings.items())))
@@ -128,8 +131,9 @@ class MedialAxis:
 
         Files: ``inner_balls.ply`` (centres with a ``radius`` property), ``poles.ply``
         (every pole with ``radius``, ``label``, ``confidence``, ``from_box``),
-        ``power_shape.ply``, ``dual_shape.ply`` and ``union_medial_axis.ply`` (vertices,
-        edges, triangles; the axis's polygons fanned), ``crust.ply`` (the polygon mesh);
+        ``power_shape.ply``, ``dual_shape.ply`` and, when computed,
+        ``union_medial_axis.ply`` (vertices, edges, triangles; the axis's polygons
+        fanned), ``crust.ply`` (the polygon mesh);
         with ``sampling_ratio``, ``poles.ply`` also has ``deferred``.
 
         Returns
@@ -140,7 +144,8 @@ class MedialAxis:
         os.makedirs(outdir, exist_ok=True)
         paths = {k: os.path.join(os.fspath(outdir), f"{k}.ply")
                  for k in ("inner_balls", "poles", "power_shape", "dual_shape",
-                           "union_medial_axis", "crust")}
+                           "union_medial_axis", "crust")
+                 if k != "union_medial_axis" or self.union_medial_axis is not None}
         save_balls(paths["inner_balls"], self.inner_balls)
         properties = {"label": self.labels, "confidence": self.confidence,
                       "from_box": np.asarray(self.poles.from_box, dtype=bool)}
@@ -150,7 +155,8 @@ class MedialAxis:
                    properties=properties)
         save_complex(paths["power_shape"], self.power_shape)
         save_complex(paths["dual_shape"], self.dual_shape)
-        save_complex(paths["union_medial_axis"], self.union_medial_axis)
+        if self.union_medial_axis is not None:
+            save_complex(paths["union_medial_axis"], self.union_medial_axis)
         save(paths["crust"], self.crust)
         return paths
 
@@ -163,6 +169,7 @@ def medial_axis(
     threads: int | None = None,
     progress: bool | TextIO = False,
     sampling_ratio: float | None = None,
+    union_axis: bool = False,
 ) -> MedialAxis:
     """Poles, labels, inner balls, power crust, power shape, dual shape and M_I of a sample.
 
@@ -185,13 +192,17 @@ def medial_axis(
         spacing or whose labels conflict, as :func:`shapequery.power_crust` does (0.4
         suits noise up to a fifth of the spacing); the deferred poles are left out of
         ``inner_balls`` and the dual shape too. None (default): none deferred.
+    union_axis : bool
+        Also compute M_I (:func:`shapequery.union_medial_axis` of the inner balls).
+        Off by default: on some polar balls its Euler characteristic is still off by
+        one or two (sphere and torus at 3,000 samples; an open defect).
 
     Returns
     -------
     MedialAxis
         With ``timings`` per stage: ``poles``, ``power_crust`` (labels, crust and power
         shape from one regular triangulation of the poles), ``inner_balls``,
-        ``dual_shape``, ``union_medial_axis``.
+        ``dual_shape``, and ``union_medial_axis`` when computed.
 
     Examples
     --------
@@ -211,7 +222,7 @@ def medial_axis(
     samples = points_array(points, "points")
     stream: TextIO | None = progress_stream(progress)
     timings: dict[str, float] = {}
-    stages = 5
+    stages = 5 if union_axis else 4
 
     def stage(k: int, name: str, fn: Callable[[], T]) -> T:
         with _progress(stream, f"[{k}/{stages}] {name}") as done:
@@ -239,7 +250,8 @@ def medial_axis(
             return _empty_complex(balls.centers)
 
     dual = stage(4, "dual_shape", make_dual)
-    axis = stage(5, "union_medial_axis", lambda: union_medial_axis(balls.centers, balls.radii))
+    axis = (stage(5, "union_medial_axis", lambda: union_medial_axis(balls.centers, balls.radii))
+            if union_axis else None)
     return MedialAxis(samples, p, crust.labels, crust.confidence, method, balls,
                       crust.power_shape, dual, axis, crust.mesh, timings,
                       None if sampling_ratio is None else crust.deferred)

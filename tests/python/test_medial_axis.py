@@ -41,7 +41,7 @@ def torus_samples(n: int, seed: int = 0, major: float = 1.0, minor: float = 0.4)
 def sphere() -> sq.MedialAxis:
     # the medial axis of a sphere is one point, the most unstable there is: noise moves
     # the poles by about noise * R / spacing, so the noise here is tiny
-    return sq.medial_axis(sphere_samples(3000, noise=1e-7))
+    return sq.medial_axis(sphere_samples(3000, noise=1e-7), union_axis=True)
 
 
 @pytest.fixture(scope="module")
@@ -103,6 +103,14 @@ def test_timings(sphere) -> None:
     assert all(t >= 0 for t in sphere.timings.values())
 
 
+def test_union_axis_is_off_by_default() -> None:
+    # M_I is opt-in while its Euler characteristic on some polar balls is off: no stage,
+    # no field, no file.
+    ma = sq.medial_axis(sphere_samples(300, noise=1e-7))
+    assert ma.union_medial_axis is None and "union_medial_axis" not in ma.timings
+    assert "M_I" not in ma.summary()
+
+
 @pytest.mark.parametrize("name", ["libigl/bunny.off", "trimesh/torus.STL"])
 def test_mesh_labels_agree_with_the_power_crust(name: str) -> None:
     data = load_data_mesh(name)
@@ -130,13 +138,14 @@ def test_save_writes_files_that_read_back(sphere, tmp_path) -> None:
     for prop in (b"radius", b"char label", b"confidence", b"uchar from_box"):
         assert prop in header
     assert sq.load(paths["dual_shape"]).n_faces == len(sphere.dual_shape.triangles)
+    assert sphere.union_medial_axis is not None
     assert sq.load(paths["union_medial_axis"]).n_faces == len(sphere.union_medial_axis.triangles)
 
 
 def test_progress_lines(monkeypatch) -> None:
     monkeypatch.setattr(medial_axis_module, "PROGRESS_AFTER", 0.0)
     stream = io.StringIO()
-    sq.medial_axis(sphere_samples(3000), progress=stream)
+    sq.medial_axis(sphere_samples(3000), progress=stream, union_axis=True)
     text = stream.getvalue()
     for stage in ("[1/5] poles", "[2/5] power_crust", "[4/5] dual_shape",
                   "[5/5] union_medial_axis"):
@@ -173,7 +182,8 @@ def _run(*args: str) -> subprocess.CompletedProcess:
 def test_cli_on_a_point_file(tmp_path) -> None:
     points = torus_samples(3000, seed=2)
     np.savetxt(tmp_path / "torus.xyz", points, fmt="%.17g")
-    result = _run("medial-axis", str(tmp_path / "torus.xyz"), "-o", str(tmp_path / "out"))
+    result = _run("medial-axis", str(tmp_path / "torus.xyz"), "-o", str(tmp_path / "out"),
+                  "--union-axis")
     assert result.returncode == 0, result.stderr
     assert re.search(r"^samples +3000$", result.stdout, re.M)
     assert "genus 1" in result.stdout and "closed True" in result.stdout
