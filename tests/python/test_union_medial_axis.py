@@ -392,3 +392,28 @@ def test_near_concentric_polar_balls():
     c, r = NEAR_CONCENTRIC
     assert np.all(np.linalg.norm(c[:, None] - c[None], axis=2) < r.min())
     assert sq.union_medial_axis(c, r).euler_characteristic == 1
+
+
+# Nine inner polar balls of an 80-sample sphere (seed 5), reduced the same way: the
+# smallest known case of the open defect (chi 0). Its tetrahedra in K are not flat
+# (volume / longest edge^3 >= 1e-4), so the fold of flat tetrahedra does not apply.
+NINE_NEAR_CONCENTRIC = (
+    np.array([[-1.7983809000421402e-05, -5.2289455488463421e-04, 4.3449311610443964e-04],
+              [-3.2623197360748257e-05, -6.1612141303968304e-04, 3.2541443215738930e-04],
+              [5.3748626895111506e-05, -4.5145188591433350e-04, 2.4758823268133945e-04],
+              [4.1135143722315082e-04, -1.5566002736056017e-04, 2.0523148634432609e-04],
+              [1.5188319789961602e-03, -1.6848452876503384e-03, 8.1962497153924285e-04],
+              [4.7102288000344661e-04, -2.6286077112058770e-04, 1.9114119376099914e-04],
+              [-6.7342647995984745e-04, 9.7457378055276767e-04, -3.9291858775242217e-04],
+              [5.0534730670792616e-05, -3.4251498754889198e-04, 1.3143659434677879e-04],
+              [9.6778871669211172e-04, -1.7470668953175617e-03, 4.2194661286207857e-03]]),
+    np.array([0.9993697038059308, 0.9993845739735818, 0.999547246693442, 0.9995377602325339,
+              0.9977469943749427, 0.9994601161864348, 0.9988513246256664, 0.9996411653148597,
+              0.9957293726108403]))
+
+
+@pytest.mark.xfail(strict=True, reason="open defect: chi 0 on these nine polar balls")
+def test_nine_near_concentric_polar_balls():
+    c, r = NINE_NEAR_CONCENTRIC
+    assert np.all(np.linalg.norm(c[:, None] - c[None], axis=2) < r.min())  # star-shaped
+    assert sq.union_medial_axis(c, r).euler_characteristic == 1
