@@ -23,7 +23,7 @@ from ._errors import DegenerateInputError
 from ._mesh import Mesh
 from ._shapes import Balls, SimplicialComplex, UnionMedialAxis
 from ._typing import BoolArray, Float64Array, Int8Array, MeshLike
-from ._validate import points_array, progress_stream
+from ._validate import flag, points_array, progress_stream
 from .crust import power_crust
 from .io import save, save_balls, save_complex
 from .poles import Poles
@@ -220,6 +220,7 @@ def medial_axis(
     (0, 1)
     """
     samples = points_array(points, "points")
+    union_axis = flag(union_axis, "union_axis")
     stream: TextIO | None = progress_stream(progress)
     timings: dict[str, float] = {}
     stages = 5 if union_axis else 4

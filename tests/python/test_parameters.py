@@ -116,7 +116,7 @@ TABLE: dict[str, tuple[Call, dict[str, Any], dict[str, str]]] = {
     "medial_axis": (sq.medial_axis, {"points": SAMPLES, "normals": SAMPLES},
                     {"points": "points", "mesh": "optional_mesh", "normals": "optional_points",
                      "threads": "threads", "progress": "progress",
-                     "sampling_ratio": "optional_real"}),
+                     "sampling_ratio": "optional_real", "union_axis": "flag"}),
     "minimal_enclosing_ball": (sq.minimal_enclosing_ball, {"points": CENTERS, "radii": RADII},
                                {"points": "points", "radii": "optional_radii"}),
     "minimal_enclosing_circle": (sq.minimal_enclosing_circle, {"points": CENTERS[:, :2]},
