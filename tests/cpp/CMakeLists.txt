@@ -30,6 +30,7 @@ add_executable(shapequery_tests
   test_union_volume.cpp
   test_union_distance.cpp
   test_dual_shape.cpp
+  test_union_medial_axis.cpp
   test_regular_traits.cpp
   test_convex_decomposition.cpp)
 target_link_libraries(shapequery_tests PRIVATE shapequery::shapequery Catch2::Catch2)
