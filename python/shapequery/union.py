@@ -357,8 +357,11 @@ def union_medial_axis(centers: ArrayLike, radii: ArrayLike) -> UnionMedialAxis:
     one vertex found from several triangles (computed in quadruple precision) are
     one, and a tetrahedron flat in a bisector (coplanar centres: the polar balls of
     one Voronoi face of the samples) counts its quadrilateral once. So the inner
-    polar balls of a sample give an axis of the solid's Euler characteristic
-    (Theorem 14 of the paper; tested on sphere, torus and double-torus samples).
+    polar balls of 400-sample spheres and tori and of a 6,000-sample double torus
+    give an axis of the solid's Euler characteristic (Theorem 14 of the paper).
+    Known defect (issue 17): on 3,000-sample spheres and tori the polar balls still
+    give a characteristic one or two off (some cells of nearly concentric polar
+    balls are assembled twice); unions in general position are not affected.
 
     Parameters
     ----------
