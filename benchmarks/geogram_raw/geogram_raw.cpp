@@ -3,7 +3,10 @@
 // programs build them: PDEL (parallel) with THREADS > 1, BDEL otherwise, and
 // BPOW (sequential; the points lifted to sqrt(W - w_i), W the largest weight,
 // as geogram asks) for "regular". Prints one JSON line like cgal_raw: the build
-// time and the time to copy the finite cells out as int64 vertex indices.
+// time and the time to copy the finite cells out as int64 vertex indices, and
+// the time to copy their neighbours too (int64, -1 across the hull), which an
+// engine behind shapequery.delaunay would also pay. GEOGRAM_ENGINE in the
+// environment (PDEL, BDEL) overrides the choice by thread count.
 //
 //   geogram_raw delaunay|regular FILE N THREADS
 #include <geogram/basic/command_line.h>
@@ -57,9 +60,11 @@ int main(int argc, char** argv) {
     }
     vertices = lifted.data();
   }
+  const char* forced = std::getenv("GEOGRAM_ENGINE");
+  const std::string engine =
+      weighted ? "BPOW" : forced != nullptr ? forced : threads > 1 ? "PDEL" : "BDEL";
   const auto t0 = Clock::now();
-  GEO::Delaunay_var tr =
-      GEO::Delaunay::create(weighted ? 4 : 3, weighted ? "BPOW" : threads > 1 ? "PDEL" : "BDEL");
+  GEO::Delaunay_var tr = GEO::Delaunay::create(weighted ? 4 : 3, engine);
   tr->set_vertices(static_cast<GEO::index_t>(n), vertices);
   const auto t1 = Clock::now();
   const GEO::index_t n_cells = tr->nb_cells();  // finite ones only: keeps_infinite is off
@@ -67,9 +72,17 @@ int main(int argc, char** argv) {
   for (GEO::index_t c = 0; c < n_cells; ++c)
     for (GEO::index_t i = 0; i < 4; ++i) cells[4 * c + i] = tr->cell_vertex(c, i);
   const auto t2 = Clock::now();
-  std::printf("{\"build\": %.6f, \"copy_out\": %.6f, \"cells\": %zu, \"engine\": \"%s\"}\n",
-              seconds(t0, t1), seconds(t1, t2), static_cast<std::size_t>(n_cells),
-              weighted ? "BPOW" : threads > 1 ? "PDEL" : "BDEL");
+  std::vector<std::int64_t> neighbours(4 * static_cast<std::size_t>(n_cells));
+  for (GEO::index_t c = 0; c < n_cells; ++c)
+    for (GEO::index_t f = 0; f < 4; ++f) {
+      const GEO::index_t d = tr->cell_adjacent(c, f);  // NO_CELL past the hull
+      neighbours[4 * c + f] = d >= n_cells ? -1 : static_cast<std::int64_t>(d);
+    }
+  const auto t3 = Clock::now();
+  std::printf("{\"build\": %.6f, \"copy_out\": %.6f, \"copy_neighbours\": %.6f, "
+              "\"cells\": %zu, \"engine\": \"%s\"}\n",
+              seconds(t0, t1), seconds(t1, t2), seconds(t2, t3),
+              static_cast<std::size_t>(n_cells), engine.c_str());
   GEO::terminate();
   return 0;
 }
