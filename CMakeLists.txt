@@ -152,6 +152,15 @@ endif()
 if(SHAPEQUERY_NATIVE)
   target_compile_options(shapequery PRIVATE -march=native)
 endif()
+# TLS descriptors: the library is loaded with dlopen (the Python module), where every
+# access to a thread_local (CGAL's per-thread maps in each 3-D insertion) otherwise
+# calls __tls_get_addr (4% of a sequential delaunay). Left out under sanitizers.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" SHAPEQUERY_BUILD_TYPE_UPPER)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_SYSTEM_NAME STREQUAL "Linux"
+   AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang"
+   AND NOT "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${SHAPEQUERY_BUILD_TYPE_UPPER}}" MATCHES "-fsanitize")
+  target_compile_options(shapequery PRIVATE -mtls-dialect=gnu2)
+endif()
 if(SHAPEQUERY_USE_LIBMVEC)
   # glibc >= 2.35 on x86-64 ships vector atan2; the corner angles use it.
   include(CheckCXXSourceCompiles)

@@ -6,6 +6,11 @@ duplicates, point location, and invariance under permutations and rigid motions.
 
 from __future__ import annotations
 
+import os
+import platform
+import shutil
+import subprocess
+import sys
 from fractions import Fraction
 from itertools import combinations
 
@@ -316,3 +321,29 @@ def test_rigid_motion_invariance(p, seed):
     b = sq.delaunay(moved)
     # rounding can flip only near-degenerate configurations; random normals are far from them
     assert simplex_set(b.simplices) == simplex_set(a.simplices)
+
+
+def core_library() -> str:
+    """The mapped file that holds the compiled core: libshapequery.so (a build with a
+    shared library) or the extension itself (a wheel, where the library is static)."""
+    import shapequery._core as core
+
+    with open("/proc/self/maps") as maps:
+        mapped = {line.split()[-1] for line in maps if "/" in line}
+    shared = sorted(m for m in mapped if m.rsplit("/", 1)[-1].startswith("libshapequery.so"))
+    return shared[0] if shared else str(core.__file__)
+
+
+@pytest.mark.skipif(
+    not (sys.platform == "linux" and platform.machine() == "x86_64" and shutil.which("readelf")),
+    reason="TLS descriptors: x86-64 Linux, with readelf",
+)
+def test_the_core_reads_thread_locals_through_tls_descriptors():
+    # CGAL's 3-D insertion reads a thread_local map several times per point; in a
+    # dlopen-ed library the classic dialect calls __tls_get_addr for each (4% of a
+    # sequential delaunay), descriptors do not. Builds under a sanitizer leave them out.
+    if any(s in os.environ.get("LD_PRELOAD", "") for s in ("libasan", "libtsan")):
+        pytest.skip("sanitizer build: the TLS dialect is left at its default")
+    relocations = subprocess.run(["readelf", "-rW", core_library()], check=True,
+                                 capture_output=True, text=True).stdout
+    assert "R_X86_64_TLSDESC" in relocations
